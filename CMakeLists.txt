@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.20)
+project(roughsphere VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Smooth elastic sphere on a rough flat: Hertz, the compact model, the full numerical model")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" ROUGHSPHERE_TOP_LEVEL)
+option(ROUGHSPHERE_BUILD_TESTS "Build the Catch2 test suite" ${ROUGHSPHERE_TOP_LEVEL})
+option(ROUGHSPHERE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${ROUGHSPHERE_TOP_LEVEL})
+set(ROUGHSPHERE_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+
+if(ROUGHSPHERE_SANITIZE)
+  add_compile_options(-fsanitize=${ROUGHSPHERE_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${ROUGHSPHERE_SANITIZE})
+endif()
+
+# Project-wide warnings, applied to our own targets only.
+add_library(roughsphere_warnings INTERFACE)
+target_compile_options(roughsphere_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(units)
+add_subdirectory(model)
+add_subdirectory(cli)
+
+if(ROUGHSPHERE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROUGHSPHERE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,13 @@
+# The one executable, `roughsphere`, with subcommands. Its JSON output is the contract.
+add_library(roughsphere_cli_lib STATIC
+  contact_options.cpp
+  solution_summary.cpp
+  solve_command.cpp
+)
+target_include_directories(roughsphere_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(roughsphere_cli_lib
+  PUBLIC roughsphere::model roughsphere::units CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE roughsphere_warnings)
+
+add_executable(roughsphere main.cpp)
+target_link_libraries(roughsphere PRIVATE roughsphere_cli_lib roughsphere_warnings)

@@ -1,0 +1,41 @@
+// roughsphere: one executable, subcommands over the libraries.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "exit_codes.hpp"
+#include "option_error.hpp"
+#include "roughsphere/model/invalid_input.hpp"
+#include "solve_command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace roughsphere::cli;
+  CLI::App app{"roughsphere: a smooth elastic sphere on a rough flat (Bahrami, Yovanovich & Culham 2005)"};
+  app.require_subcommand(1);
+  SolveCommand solve(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "roughsphere: " << e.what() << '\n';
+    return exit_bad_input;
+  }
+
+  try {
+    if (solve.selected()) return solve.run();
+  } catch (const OptionError& e) {
+    std::cerr << "roughsphere: " << e.what() << '\n';
+    return exit_bad_input;
+  } catch (const roughsphere::InvalidInput& e) {
+    std::cerr << "roughsphere: " << e.what() << '\n';
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << "roughsphere: internal error: " << e.what() << '\n';
+    return 4;
+  }
+  return exit_bad_input;
+}

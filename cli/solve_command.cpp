@@ -1,0 +1,43 @@
+#include "solve_command.hpp"
+
+#include <iostream>
+
+#include "exit_codes.hpp"
+#include "option_error.hpp"
+#include "roughsphere/model/compact.hpp"
+#include "solution_summary.hpp"
+
+namespace roughsphere::cli {
+
+SolveCommand::SolveCommand(CLI::App& app) {
+  command_ = app.add_subcommand("solve", "solve one contact with one model");
+  command_->add_option("--model", model_, "hertz | compact")
+      ->check(CLI::IsMember({"hertz", "compact"}))
+      ->capture_default_str();
+  contact_.register_on(*command_);
+  command_->add_option("--radius-correlation", radius_correlation_,
+                       "compact model's contact radius: eq18 (Eq. 18) | alt (alternative)")
+      ->check(CLI::IsMember({"eq18", "alt"}))
+      ->capture_default_str();
+  command_->add_flag("--json", json_, "print one JSON object (the CLI contract)");
+}
+
+int SolveCommand::run() const {
+  const ContactParameters contact = contact_.build();
+  SolutionSummary summary;
+  if (model_ == "hertz") {
+    summary = summarize_hertz(contact);
+  } else {
+    CompactOptions options;
+    options.radius_correlation =
+        radius_correlation_ == "alt" ? RadiusCorrelation::alt : RadiusCorrelation::eq18;
+    summary = summarize_compact(contact, compact_model(contact, options));
+  }
+  if (json_)
+    std::cout << to_json(summary).dump(2) << '\n';
+  else
+    std::cout << to_table(summary);
+  return summary.report.usable() ? exit_ok : exit_model_failed;
+}
+
+}  // namespace roughsphere::cli

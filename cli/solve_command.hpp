@@ -1,0 +1,24 @@
+#pragma once
+// `roughsphere solve --model hertz|compact ...`: one contact, one model.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "contact_options.hpp"
+
+namespace roughsphere::cli {
+
+class SolveCommand {
+ public:
+  explicit SolveCommand(CLI::App& app);
+  bool selected() const { return command_->parsed(); }
+  int run() const;
+
+ private:
+  CLI::App* command_;
+  ContactOptions contact_;
+  std::string model_ = "compact";
+  std::string radius_correlation_ = "eq18";
+  bool json_ = false;
+};
+
+}  // namespace roughsphere::cli

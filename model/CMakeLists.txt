@@ -1,0 +1,14 @@
+# The model library: pure computation on parameter structs. Depends on Eigen only: no files, no
+# HDF5, no printing.
+add_library(roughsphere_model
+  src/invalid_input.cpp
+  src/contact.cpp
+  src/hertz.cpp
+  src/groups.cpp
+  src/compact.cpp
+  src/bulk_deformation.cpp
+)
+add_library(roughsphere::model ALIAS roughsphere_model)
+target_include_directories(roughsphere_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(roughsphere_model PUBLIC Eigen3::Eigen PRIVATE roughsphere_warnings)
+target_compile_features(roughsphere_model PUBLIC cxx_std_17)

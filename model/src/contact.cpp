@@ -1,0 +1,47 @@
+#include "roughsphere/model/contact.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "roughsphere/model/invalid_input.hpp"
+
+namespace roughsphere {
+
+double effective_modulus_Pa(const ElasticMaterial& body1, const ElasticMaterial& body2) {
+  require_positive("E1_Pa", body1.E_Pa, "Pa");
+  require_positive("E2_Pa", body2.E_Pa, "Pa");
+  require_in_half_open("nu1", body1.nu, "", -1.0, 0.5, Open::upper);
+  require_in_half_open("nu2", body2.nu, "", -1.0, 0.5, Open::upper);
+  const double compliance =
+      (1.0 - body1.nu * body1.nu) / body1.E_Pa + (1.0 - body2.nu * body2.nu) / body2.E_Pa;
+  return 1.0 / compliance;
+}
+
+double effective_radius_m(double rho1_m, double rho2_m) {
+  require_positive("rho1_m", rho1_m, "m");
+  // +inf (a flat) is allowed; zero, negative and NaN are not.
+  if (!(rho2_m > 0.0)) require_positive("rho2_m", rho2_m, "m");
+  return 1.0 / (1.0 / rho1_m + 1.0 / rho2_m);
+}
+
+double root_sum_square(double x1, double x2) { return std::hypot(x1, x2); }
+
+double lambert_fletcher_slope(double sigma_m) {
+  require_positive("sigma_m", sigma_m, "m");
+  constexpr double micrometre = 1e-6;
+  return 0.076 * std::pow(sigma_m / micrometre, 0.52);
+}
+
+void validate(const ContactParameters& c) {
+  require_positive("rho_m", c.rho_m, "m");
+  require_positive("Eprime_Pa", c.Eprime_Pa, "Pa");
+  require_positive("load_N", c.load_N, "N");
+  require_in_range("sigma_m", c.sigma_m, "m", 0.0, 1e-3);
+  if (c.sigma_m >= c.rho_m)
+    throw InvalidInput("sigma_m", "sigma_m = " + std::to_string(c.sigma_m) +
+                                      " m is not smaller than rho_m = " + std::to_string(c.rho_m) +
+                                      " m: the roughness must be much smaller than the radius");
+  if (c.sigma_m > 0.0) require_positive("slope", c.slope, "(dimensionless)");
+}
+
+}  // namespace roughsphere

@@ -1,0 +1,123 @@
+#include "roughsphere/units/units.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <utility>
+
+namespace roughsphere::units {
+namespace {
+
+struct UnitEntry {
+  std::string_view name;
+  double factor;
+};
+
+// "um" and the micro sign both mean micrometre; names are case-sensitive on purpose.
+constexpr std::array<UnitEntry, 7> length_units{{{"m", 1.0},
+                                                 {"cm", 1e-2},
+                                                 {"mm", 1e-3},
+                                                 {"um", 1e-6},
+                                                 {"\xC2\xB5m", 1e-6},
+                                                 {"nm", 1e-9},
+                                                 {"km", 1e3}}};
+constexpr std::array<UnitEntry, 4> pressure_units{
+    {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}}};
+constexpr std::array<UnitEntry, 5> force_units{
+    {{"N", 1.0}, {"mN", 1e-3}, {"uN", 1e-6}, {"\xC2\xB5N", 1e-6}, {"kN", 1e3}}};
+constexpr std::array<UnitEntry, 3> per_area_units{
+    {{"1/m^2", 1.0}, {"1/mm^2", 1e6}, {"1/um^2", 1e12}}};
+
+template <std::size_t N>
+std::string join(const std::array<UnitEntry, N>& table) {
+  std::string out;
+  for (const auto& e : table) {
+    if (!out.empty()) out += ", ";
+    out += e.name;
+  }
+  return out;
+}
+
+template <std::size_t N>
+const UnitEntry* find(const std::array<UnitEntry, N>& table, std::string_view unit) {
+  for (const auto& e : table)
+    if (e.name == unit) return &e;
+  return nullptr;
+}
+
+const UnitEntry* lookup(std::string_view unit, Dimension d) {
+  switch (d) {
+    case Dimension::length: return find(length_units, unit);
+    case Dimension::pressure: return find(pressure_units, unit);
+    case Dimension::force: return find(force_units, unit);
+    case Dimension::per_area: return find(per_area_units, unit);
+    case Dimension::dimensionless: return nullptr;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string describe(Dimension d) {
+  switch (d) {
+    case Dimension::length: return "length (m)";
+    case Dimension::pressure: return "pressure (Pa)";
+    case Dimension::force: return "force (N)";
+    case Dimension::per_area: return "areal density (1/m^2)";
+    case Dimension::dimensionless: return "dimensionless number";
+  }
+  return "quantity";
+}
+
+std::string accepted_units(Dimension d) {
+  switch (d) {
+    case Dimension::length: return join(length_units);
+    case Dimension::pressure: return join(pressure_units);
+    case Dimension::force: return join(force_units);
+    case Dimension::per_area: return join(per_area_units);
+    case Dimension::dimensionless: return "no unit";
+  }
+  return {};
+}
+
+double unit_factor(std::string_view unit, Dimension d) {
+  if (unit.empty()) return 1.0;
+  if (const UnitEntry* e = lookup(unit, d)) return e->factor;
+  throw UnitError("unknown unit '" + std::string(unit) + "' for a " + describe(d) +
+                  "; accepted: " + accepted_units(d));
+}
+
+double parse_quantity(std::string_view text, Dimension d) {
+  const std::string quoted = "'" + std::string(text) + "'";
+  std::string_view s = text;
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  if (s.empty()) throw UnitError("empty value where a " + describe(d) + " was expected");
+
+  // std::from_chars does not take a leading '+'; accept it by hand.
+  const bool plus = s.front() == '+';
+  const char* first = s.data() + (plus ? 1 : 0);
+  const char* last = s.data() + s.size();
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(first, last, value, std::chars_format::general);
+  if (ec == std::errc::result_out_of_range)
+    throw UnitError(quoted + " is out of the range of a double");
+  if (ec != std::errc() || end == first)
+    throw UnitError(quoted + " is not a number (expected a " + describe(d) + ", e.g. " +
+                    (d == Dimension::dimensionless ? std::string("-0.23")
+                                                   : "1.5 with a unit: " + accepted_units(d)) +
+                    ")");
+  if (!std::isfinite(value)) throw UnitError(quoted + " is not a finite number");
+
+  std::string_view unit(end, static_cast<std::size_t>(last - end));
+  if (!unit.empty() && unit.front() == ' ') unit.remove_prefix(1);
+  if (unit.empty()) return value;
+  if (d == Dimension::dimensionless)
+    throw UnitError(quoted + " carries a unit '" + std::string(unit) +
+                    "' but a dimensionless number was expected");
+  if (const UnitEntry* e = lookup(unit, d)) return value * e->factor;
+  throw UnitError(quoted + " has an unknown unit '" + std::string(unit) + "' for a " +
+                  describe(d) + "; accepted (case-sensitive): " + accepted_units(d));
+}
+
+}  // namespace roughsphere::units
