@@ -14,6 +14,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   SolveCommand solve(app);
 
+  // CLI11 reports an unknown first word only as "a subcommand is required": name it instead.
+  auto is_subcommand = [&app](const std::string& word) {
+    for (const CLI::App* sub : app.get_subcommands({}))
+      if (sub->get_name() == word) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
+    std::cerr << "roughsphere: unknown subcommand '" << argv[1] << "'; run 'roughsphere --help'\n";
+    return exit_bad_input;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
