@@ -31,18 +31,20 @@ std::string with_unit(double v, std::string_view unit) {
 
 }  // namespace
 
-void require_positive(std::string_view parameter, double value, std::string_view unit) {
-  if (!std::isfinite(value) || !(value > 0.0))
-    fail(parameter, value, unit, unit.empty() ? std::string("> 0") : "> 0 " + std::string(unit));
+namespace detail {
+
+void throw_not_positive(std::string_view parameter, double value, std::string_view unit) {
+  fail(parameter, value, unit, unit.empty() ? std::string("> 0") : "> 0 " + std::string(unit));
 }
 
-void require_in_range(std::string_view parameter, double value, std::string_view unit, double lo,
-                      double hi) {
-  if (!std::isfinite(value) || value < lo || value > hi)
-    fail(parameter, value, unit,
+void throw_not_in_range(std::string_view parameter, double value, std::string_view unit, double lo,
+                        double hi) {
+  fail(parameter, value, unit,
          "in [" + with_unit(lo, "") + ", " + with_unit(hi, "") + "]" +
              (unit.empty() ? std::string() : " " + std::string(unit)));
 }
+
+}  // namespace detail
 
 void require_in_half_open(std::string_view parameter, double value, std::string_view unit,
                           double lo, double hi, Open open_end) {

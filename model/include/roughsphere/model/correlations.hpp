@@ -10,11 +10,20 @@
 
 namespace roughsphere::correlation {
 
+/// x^y for x > 0 (or x = 0 with y > 0). For double it is exp(y ln x): two fast libm calls that
+/// measured about twice as fast as glibc's general pow on the compact model's hot path, at a cost
+/// of a few ulps. For other scalars (ceres::Jet) pow is found by argument-dependent lookup.
+inline double power(double x, double y) { return std::exp(y * std::log(x)); }
+template <class T, class C>
+T power(const T& x, const C& y) {
+  using std::pow;
+  return pow(x, y);
+}
+
 /// Eq. 17: P0' = 1 / (1 + c[0] alpha tau^-c[1]);  paper: c = {1.37, 0.075}.
 template <class T, class C>
 T p0_ratio_eq17(const T& alpha, const T& tau, const C* c) {
-  using std::pow;
-  return T(1.0) / (T(1.0) + c[0] * alpha * pow(tau, -c[1]));
+  return T(1.0) / (T(1.0) + c[0] * alpha * power(tau, -c[1]));
 }
 
 /// Eq. 18, lower branch (0.01 <= P0' < branch point): a_L' = c[0] / sqrt(P0'); paper c[0] = 1.605.
@@ -43,9 +52,8 @@ T a_L_ratio_eq18(const T& p0_ratio, const C* c, double branch_point) {
 /// a_L' = c[0] sqrt(alpha + c[1] tau^c[2]) / tau^c[3];  paper c = {1.80, 0.31, 0.056, 0.028}.
 template <class T, class C>
 T a_L_ratio_alt(const T& alpha, const T& tau, const C* c) {
-  using std::pow;
   using std::sqrt;
-  return c[0] * sqrt(alpha + c[1] * pow(tau, c[2])) / pow(tau, c[3]);
+  return c[0] * sqrt(alpha + c[1] * power(tau, c[2])) / power(tau, c[3]);
 }
 
 /// Eq. 13: gamma = 1.5 P0' a_L'^2 - 1 (force balance of the general profile, Eq. 12).
@@ -57,8 +65,7 @@ T gamma_eq13(const T& p0_ratio, const T& a_L_ratio) {
 /// Eq. 20's denominator D = c[0] - c[1] P0'^c[2], so that w_b'(1) = 1/D;  paper {4.79, 3.17, 3.13}.
 template <class T, class C>
 T edge_denominator_eq20(const T& p0_ratio, const C* c) {
-  using std::pow;
-  return c[0] - c[1] * pow(p0_ratio, c[2]);
+  return c[0] - c[1] * power(p0_ratio, c[2]);
 }
 
 /// Eq. 24: kappa' = kappa / kappa_H = 0.5 a_L'^2 + 8 P0' a_L' / (pi^2 D).

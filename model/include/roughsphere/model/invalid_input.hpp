@@ -20,12 +20,25 @@ class InvalidInput : public std::invalid_argument {
   std::string parameter_;
 };
 
-/// Throws InvalidInput unless `value` is finite and strictly positive.
-void require_positive(std::string_view parameter, double value, std::string_view unit);
+namespace detail {
+[[noreturn, gnu::cold]] void throw_not_positive(std::string_view parameter, double value,
+                                               std::string_view unit);
+[[noreturn, gnu::cold]] void throw_not_in_range(std::string_view parameter, double value,
+                                               std::string_view unit, double lo, double hi);
+}  // namespace detail
+
+/// Throws InvalidInput unless `value` is finite and strictly positive. Inline: the check sits on
+/// hot paths (the compact model validates every call); only the throw is out of line.
+inline void require_positive(std::string_view parameter, double value, std::string_view unit) {
+  if (!(value > 0.0 && value <= 1.7976931348623157e308)) detail::throw_not_positive(parameter, value, unit);
+}
 
 /// Throws InvalidInput unless `value` is finite and lo <= value <= hi (closed interval).
-void require_in_range(std::string_view parameter, double value, std::string_view unit, double lo,
-                      double hi);
+inline void require_in_range(std::string_view parameter, double value, std::string_view unit,
+                             double lo, double hi) {
+  // NaN fails both comparisons; lo and hi are finite, so a passing value is finite too.
+  if (!(value >= lo && value <= hi)) detail::throw_not_in_range(parameter, value, unit, lo, hi);
+}
 
 /// Throws InvalidInput unless `value` is finite and lo < value <= hi, or lo <= value < hi.
 enum class Open { lower, upper };
