@@ -13,7 +13,8 @@ packages=(
   libfmt-dev           # formatting of tables and messages
   libcli11-dev         # the roughsphere command line
   nlohmann-json3-dev   # JSON output (the CLI contract) and coefficient files
-  libtoml11-dev        # TOML metadata and scene files
+  libtoml11-dev        # TOML metadata, gates and scene files
+  gnuplot-nox          # reports: SVG plots
 )
 
 missing=()

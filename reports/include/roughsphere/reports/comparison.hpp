@@ -1,0 +1,38 @@
+#pragma once
+// One model's predictions of one measured quantity of one data set, and its error statistics.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace roughsphere::reports {
+
+enum class Quantity { contact_radius, compliance };
+std::string to_string(Quantity q);
+Quantity quantity_from_string(const std::string& name);  ///< throws std::invalid_argument
+
+struct ErrorStatistics {
+  std::size_t points = 0;         ///< points that entered the statistics
+  std::size_t failed_points = 0;  ///< points the model could not solve (excluded, reported)
+  double rms_rel = 0.0;           ///< sqrt(mean(((model - data) / data)^2)) (dimensionless)
+  double max_rel = 0.0;           ///< max |model - data| / data (dimensionless)
+  double worst_alpha = 0.0;       ///< alpha of the point with max_rel
+  double alpha_min = 0.0, alpha_max = 0.0, tau_min = 0.0, tau_max = 0.0;
+};
+
+struct Comparison {
+  std::string set;      ///< data set name, or "all" for the pooled rows
+  std::string model;    ///< hertz | compact | full | gt
+  Quantity quantity = Quantity::contact_radius;
+  bool synthetic = false;  ///< true if any contributing set is synthetic
+  std::vector<double> alpha, tau, load_N, measured, predicted, uncertainty;  // SI
+  std::vector<bool> solved;  ///< false where the model returned no usable result
+  ErrorStatistics stats;
+};
+
+/// Fills c.stats from the point vectors. Points with solved == false are counted as failed.
+void compute_statistics(Comparison& c);
+
+/// Pools every comparison of one model and quantity into a set named "all".
+Comparison pool(const std::vector<Comparison>& rows, const std::string& model, Quantity q);
+
+}  // namespace roughsphere::reports

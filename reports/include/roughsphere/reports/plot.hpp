@@ -1,0 +1,31 @@
+#pragma once
+// A small plot description rendered to SVG by gnuplot (Debian's gnuplot-nox), so that the report
+// draws with a real plotting tool and stays vector.
+#include <string>
+#include <vector>
+
+namespace roughsphere::reports {
+
+struct Series {
+  enum class Style { points, lines, linespoints, errorbars };
+  std::string label;
+  Style style = Style::lines;
+  std::vector<double> x, y, y_error;  ///< y_error only for errorbars
+};
+
+struct Plot {
+  std::string title, x_label, y_label;  ///< labels carry their units, e.g. "a_L / a_H (-)"
+  bool log_x = false, log_y = false;
+  std::vector<Series> series;
+  std::string extra;  ///< raw gnuplot commands (e.g. a heat-map), used instead of series if set
+  int width = 640, height = 420;
+};
+
+/// Renders with gnuplot into an SVG document. Throws std::runtime_error (with gnuplot's message)
+/// if gnuplot is missing or fails.
+std::string render_svg(const Plot& plot);
+
+/// data: URI of an SVG, for a self-contained <img>.
+std::string svg_data_uri(const std::string& svg);
+
+}  // namespace roughsphere::reports

@@ -1,0 +1,15 @@
+#pragma once
+// The machine-readable and text outputs of a report.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "roughsphere/reports/report_data.hpp"
+
+namespace roughsphere::reports {
+
+nlohmann::json summary_json(const ReportData& r);  ///< every number in the tables
+std::string summary_markdown(const ReportData& r);
+std::string junit_xml(const ReportData& r);  ///< one <testcase> per gate
+std::string xml_escape(const std::string& s);
+
+}  // namespace roughsphere::reports

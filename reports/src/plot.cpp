@@ -1,0 +1,125 @@
+#include "roughsphere/reports/plot.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace roughsphere::reports {
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string script_for(const Plot& p, const std::string& svg_path) {
+  std::string s;
+  s += fmt::format("set terminal svg size {},{} dynamic enhanced font 'sans,11' background '#ffffff'\n",
+                   p.width, p.height);
+  s += "set output " + quote(svg_path) + "\n";
+  s += "set encoding utf8\n";  // enhanced text: a_L renders as a subscript
+  s += "set title " + quote(p.title) + "\n";
+  s += "set xlabel " + quote(p.x_label) + "\nset ylabel " + quote(p.y_label) + "\n";
+  s += "set grid\nset key outside right top box\n";
+  if (p.log_x) s += "set logscale x\nset format x '10^{%L}'\n";
+  if (p.log_y) s += "set logscale y\n";
+  if (!p.extra.empty()) return s + p.extra + "\n";
+
+  // Inline data blocks: one per series, so the script file is self-contained.
+  for (std::size_t i = 0; i < p.series.size(); ++i) {
+    const Series& ser = p.series[i];
+    s += fmt::format("$s{} << EOD\n", i);
+    for (std::size_t k = 0; k < ser.x.size(); ++k) {
+      if (!std::isfinite(ser.x[k]) || !std::isfinite(ser.y[k])) continue;
+      if (ser.style == Series::Style::errorbars)
+        s += fmt::format("{:.17g} {:.17g} {:.17g}\n", ser.x[k], ser.y[k],
+                         k < ser.y_error.size() ? ser.y_error[k] : 0.0);
+      else
+        s += fmt::format("{:.17g} {:.17g}\n", ser.x[k], ser.y[k]);
+    }
+    s += "EOD\n";
+  }
+  std::string plot = "plot ";
+  for (std::size_t i = 0; i < p.series.size(); ++i) {
+    const Series& ser = p.series[i];
+    const char* with = "lines lw 2";
+    switch (ser.style) {
+      case Series::Style::points: with = "points pt 7 ps 0.6"; break;
+      case Series::Style::lines: with = "lines lw 2"; break;
+      case Series::Style::linespoints: with = "linespoints lw 1.5 pt 7 ps 0.5"; break;
+      case Series::Style::errorbars: with = "yerrorbars pt 7 ps 0.6"; break;
+    }
+    if (i) plot += ", \\\n     ";
+    plot += fmt::format("$s{} using 1:2{} with {} title {}", i,
+                        ser.style == Series::Style::errorbars ? ":3" : "", with, quote(ser.label));
+  }
+  if (p.series.empty()) plot = "set label 1 'no data' at graph 0.5,0.5 center\nplot NaN notitle";
+  return s + plot + "\n";
+}
+
+}  // namespace
+
+std::string render_svg(const Plot& plot) {
+  char dir_template[] = "/tmp/roughsphere-plot-XXXXXX";
+  if (!mkdtemp(dir_template)) throw std::runtime_error("cannot create a temporary folder for gnuplot");
+  const std::string dir = dir_template;
+  const std::string script = dir + "/plot.gp", svg = dir + "/plot.svg", log = dir + "/gnuplot.log";
+  {
+    std::ofstream out(script);
+    out << script_for(plot, svg);
+  }
+  const std::string command = "gnuplot " + quote(script) + " >" + quote(log) + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::string result = read_file(svg);
+  const std::string messages = read_file(log);
+  std::remove(script.c_str());
+  std::remove(svg.c_str());
+  std::remove(log.c_str());
+  rmdir(dir.c_str());
+  if (status != 0 || result.find("<svg") == std::string::npos)
+    throw std::runtime_error("gnuplot failed on plot '" + plot.title + "'" +
+                             (messages.empty() ? std::string(" (is gnuplot installed?)") : ": " + messages));
+  return result;
+}
+
+std::string svg_data_uri(const std::string& svg) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out = "data:image/svg+xml;base64,";
+  std::size_t i = 0;
+  for (; i + 2 < svg.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(svg[i]) << 16) |
+                       (static_cast<unsigned char>(svg[i + 1]) << 8) | static_cast<unsigned char>(svg[i + 2]);
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += table[(v >> 6) & 63];
+    out += table[v & 63];
+  }
+  if (i < svg.size()) {
+    unsigned v = static_cast<unsigned char>(svg[i]) << 16;
+    if (i + 1 < svg.size()) v |= static_cast<unsigned char>(svg[i + 1]) << 8;
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += i + 1 < svg.size() ? table[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+}  // namespace roughsphere::reports
