@@ -6,6 +6,7 @@ add_library(roughsphere_reports
   src/writers.cpp
   src/plot.cpp
   src/html.cpp
+  src/figures.cpp
 )
 add_library(roughsphere::reports ALIAS roughsphere_reports)
 target_include_directories(roughsphere_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

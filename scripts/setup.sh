@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev   # JSON output (the CLI contract) and coefficient files
   libtoml11-dev        # TOML metadata, gates and scene files
   gnuplot-nox          # reports: SVG plots
+  chromium             # tests: the report page rendered headless
 )
 
 missing=()

@@ -23,4 +23,4 @@ roughsphere_add_test(test_model_foundation
   LIBS roughsphere::model)
 roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli roughsphere)
-roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp LIBS roughsphere::reports)
+roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp LIBS roughsphere::reports)

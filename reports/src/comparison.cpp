@@ -63,6 +63,7 @@ Comparison pool(const std::vector<Comparison>& rows, const std::string& model, Q
     append(all.measured, r.measured);
     append(all.predicted, r.predicted);
     append(all.uncertainty, r.uncertainty);
+    append(all.hertz_scale, r.hertz_scale);
     all.solved.insert(all.solved.end(), r.solved.begin(), r.solved.end());
   }
   compute_statistics(all);

@@ -87,7 +87,13 @@ std::string index_html(const ReportData& r, const std::vector<Figure>& figures) 
     h += "</table>\n";
   }
 
-  h += "<h2>Figures</h2>\n";
+  // A few lines of inline script count the figures that rendered, for the reader and for the
+  // headless-browser test; nothing is fetched.
+  h += "<h2>Figures</h2>\n<p id=\"image-check\">Figures: not checked (scripts disabled).</p>\n"
+       "<script>window.addEventListener('load',function(){var im=document.images,ok=0;"
+       "for(var i=0;i<im.length;i++){if(im[i].complete&&im[i].naturalWidth>0)ok++;}"
+       "var e=document.getElementById('image-check');e.textContent='Figures: '+ok+' of '+im.length+' rendered.';"
+       "e.setAttribute('data-rendered',ok);e.setAttribute('data-total',im.length);});</script>\n";
   for (const Figure& f : figures)
     h += fmt::format("<figure id=\"{}\"><img alt=\"{}\" src=\"{}\"><figcaption>{}</figcaption></figure>\n",
                      f.id, xml_escape(f.caption), svg_data_uri(f.svg), xml_escape(f.caption));

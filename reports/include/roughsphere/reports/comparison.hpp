@@ -25,6 +25,7 @@ struct Comparison {
   Quantity quantity = Quantity::contact_radius;
   bool synthetic = false;  ///< true if any contributing set is synthetic
   std::vector<double> alpha, tau, load_N, measured, predicted, uncertainty;  // SI
+  std::vector<double> hertz_scale;  ///< a_H or kappa_H at each point, for normalised plots (m)
   std::vector<bool> solved;  ///< false where the model returned no usable result
   ErrorStatistics stats;
 };
