@@ -1,0 +1,150 @@
+#include "roughsphere/reports/validation_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "roughsphere/model/hertz.hpp"
+
+namespace roughsphere::reports {
+namespace {
+
+/// What one model predicts at one load: a_L and kappa in SI, or usable = false.
+struct Prediction {
+  bool usable = false;
+  double a_L_m = 0.0, kappa_m = 0.0;
+};
+
+using Predictor = std::function<Prediction(const ContactParameters&)>;
+
+Prediction from_full(const FullModelResult& r) {
+  return {r.report.usable(), r.a_L_m, r.kappa_m};
+}
+
+/// The models a set can be run through, by name.
+std::vector<std::pair<std::string, Predictor>> models_for(const datasets::DataSet& set,
+                                                          const ValidationOptions& o) {
+  std::vector<std::pair<std::string, Predictor>> models;
+  models.emplace_back("hertz", [](const ContactParameters& c) {
+    const HertzResult h = hertz(c);
+    return Prediction{true, h.a_H_m, h.kappa_H_m};
+  });
+  CompactOptions compact;
+  compact.coefficients = o.coefficients;
+  models.emplace_back("compact", [compact](const ContactParameters& c) {
+    const CompactResult r = compact_model(c, compact);
+    return Prediction{r.report.usable(), r.a_L_m, r.kappa_m};
+  });
+  if ((set.c1_Pa && set.c2) || set.H_mic_Pa) {
+    const MicrohardnessParameters hardness = set.c1_Pa && set.c2
+                                                 ? MicrohardnessParameters{*set.c1_Pa, *set.c2}
+                                                 : MicrohardnessParameters::constant(*set.H_mic_Pa);
+    const FullModelOptions full = o.full;
+    models.emplace_back("full", [hardness, full](const ContactParameters& c) {
+      return from_full(solve_plastic(c, hardness, full));
+    });
+  }
+  if (set.mu) {
+    GreenwoodTrippParameters summits;
+    summits.mu = *set.mu;
+    const FullModelOptions full = o.full;
+    models.emplace_back("gt", [summits, full](const ContactParameters& c) {
+      return from_full(solve_greenwood_tripp(c, summits, full));
+    });
+  }
+  return models;
+}
+
+}  // namespace
+
+ContactParameters contact_of(const datasets::DataSet& set, double load_N) {
+  ContactParameters c;
+  c.rho_m = set.rho_m;
+  c.Eprime_Pa = effective_modulus_Pa({set.E1_Pa, set.nu1}, {set.E2_Pa, set.nu2});
+  c.sigma_m = set.sigma_m;
+  c.slope = set.slope;
+  c.load_N = load_N;
+  return c;
+}
+
+SetInfo describe_set(const datasets::DataSet& set, const std::string& file) {
+  SetInfo s;
+  s.name = set.name;
+  s.title = set.title;
+  s.source = set.source;
+  s.file = file;
+  s.synthetic = set.synthetic;
+  s.points = set.size();
+  s.has_contact_radius = set.has_contact_radius();
+  s.has_compliance = set.has_compliance();
+  s.has_greenwood_tripp = set.mu.has_value();
+  s.alpha_min = s.tau_min = std::numeric_limits<double>::infinity();
+  s.alpha_max = s.tau_max = 0.0;
+  for (double F : set.load_N) {
+    const ContactParameters c = contact_of(set, F);
+    const DimensionlessGroups g = groups_of(c, hertz(c));
+    s.alpha_min = std::min(s.alpha_min, g.alpha);
+    s.alpha_max = std::max(s.alpha_max, g.alpha);
+    s.tau_min = std::min(s.tau_min, g.tau);
+    s.tau_max = std::max(s.tau_max, g.tau);
+  }
+  return s;
+}
+
+std::vector<Comparison> compare_models(const std::vector<datasets::DataSet>& sets,
+                                       const ValidationOptions& options) {
+  std::vector<Comparison> rows;
+  std::vector<std::string> model_names;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const datasets::DataSet& set = sets[k];
+    if (options.progress)
+      options.progress("set " + std::to_string(k + 1) + " of " + std::to_string(sets.size()) + ": " + set.name);
+    for (const auto& [name, predict] : models_for(set, options)) {
+      if (std::find(model_names.begin(), model_names.end(), name) == model_names.end())
+        model_names.push_back(name);
+      Comparison radius, compliance;
+      for (Comparison* c : {&radius, &compliance}) {
+        c->set = set.name;
+        c->model = name;
+        c->synthetic = set.synthetic;
+      }
+      radius.quantity = Quantity::contact_radius;
+      compliance.quantity = Quantity::compliance;
+      for (std::size_t i = 0; i < set.size(); ++i) {
+        const ContactParameters contact = contact_of(set, set.load_N[i]);
+        const HertzResult h = hertz(contact);
+        const DimensionlessGroups g = groups_of(contact, h);
+        const Prediction p = predict(contact);
+        auto add = [&](Comparison& c, const std::vector<double>& measured,
+                       const std::vector<double>& uncertainty, double predicted, double scale) {
+          if (measured.empty()) return;
+          c.alpha.push_back(g.alpha);
+          c.tau.push_back(g.tau);
+          c.load_N.push_back(set.load_N[i]);
+          c.measured.push_back(measured[i]);
+          c.uncertainty.push_back(uncertainty.empty() ? 0.0 : uncertainty[i]);
+          c.predicted.push_back(p.usable ? predicted : std::numeric_limits<double>::quiet_NaN());
+          c.hertz_scale.push_back(scale);
+          c.solved.push_back(p.usable && std::isfinite(predicted));
+        };
+        add(radius, set.contact_radius_m, set.contact_radius_uncertainty_m, p.a_L_m, h.a_H_m);
+        add(compliance, set.compliance_m, set.compliance_uncertainty_m, p.kappa_m, h.kappa_H_m);
+      }
+      for (Comparison* c : {&radius, &compliance})
+        if (!c->measured.empty()) {
+          compute_statistics(*c);
+          rows.push_back(std::move(*c));
+        }
+    }
+  }
+  const std::size_t per_set = rows.size();
+  for (const std::string& m : model_names)
+    for (Quantity q : {Quantity::contact_radius, Quantity::compliance}) {
+      bool any = false;
+      for (std::size_t i = 0; i < per_set; ++i) any = any || (rows[i].model == m && rows[i].quantity == q);
+      if (any) rows.push_back(pool(std::vector<Comparison>(rows.begin(), rows.begin() + per_set), m, q));
+    }
+  return rows;
+}
+
+}  // namespace roughsphere::reports
