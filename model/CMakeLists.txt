@@ -7,8 +7,16 @@ add_library(roughsphere_model
   src/groups.cpp
   src/compact.cpp
   src/bulk_deformation.cpp
+  src/radial_grid.cpp
+  src/influence_operator.cpp
+  src/asperity_law.cpp
+  src/cmy_plastic_law.cpp
+  src/normal_moments.cpp
+  src/greenwood_williamson_law.cpp
+  src/full_model.cpp
+  src/sweep.cpp
 )
 add_library(roughsphere::model ALIAS roughsphere_model)
 target_include_directories(roughsphere_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(roughsphere_model PUBLIC Eigen3::Eigen PRIVATE roughsphere_warnings)
+target_link_libraries(roughsphere_model PUBLIC Eigen3::Eigen Threads::Threads PRIVATE roughsphere_warnings)
 target_compile_features(roughsphere_model PUBLIC cxx_std_17)

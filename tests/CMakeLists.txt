@@ -23,3 +23,9 @@ roughsphere_add_test(test_model_foundation
   LIBS roughsphere::model)
 roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli roughsphere)
+
+# The full numerical model (issue 3).
+roughsphere_add_test(test_full_model
+  SOURCES model/test_full_influence.cpp model/test_full_laws.cpp model/test_full_solver.cpp
+          model/test_full_hard_cases.cpp model/test_full_sweep.cpp
+  LIBS roughsphere::model)

@@ -1,0 +1,406 @@
+#include "roughsphere/model/full_model.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "roughsphere/model/constants.hpp"
+#include "roughsphere/model/correlations.hpp"
+#include "roughsphere/model/influence_operator.hpp"
+#include "roughsphere/model/invalid_input.hpp"
+
+namespace roughsphere {
+
+namespace {
+
+// Everything below works in Hertz units: radius in a_H, pressure in P0_H, displacements and
+// separations in kappa_H = a_H^2 / rho. Then Eq. 3 on the normalised grid x = r / R reads
+//   w'(x_i) = (8 R' / pi^2) sum_j G_ij p_j        (R' = R / a_H)
+// and the load balance F = int 2 pi r P dr reads 3 R'^2 sum_j q_j p_j = 1.
+
+// Grid shapes: the domain is R' = a_est' / edge, with edge one of these fractions (so that the
+// number of distinct cached operators stays small); the edge condition moves down the list.
+constexpr double edge_fractions[] = {0.95, 0.9, 0.85, 0.8, 0.75, 0.7, 0.65, 0.6,
+                                     0.55, 0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2};
+constexpr int n_edge_fractions = sizeof(edge_fractions) / sizeof(edge_fractions[0]);
+
+// Cluster half-width (normalised) from the roughness: the pressure falls from P0-like values to
+// zero over a band that narrows as alpha -> 0 (the Hertz edge). Quantised, like the edge.
+double cluster_width(double alpha) {
+  if (alpha < 0.003) return 0.02;
+  if (alpha < 0.03) return 0.04;
+  if (alpha < 0.3) return 0.08;
+  return 0.16;
+}
+
+struct Scaled {
+  const AsperityLaw& law;
+  double kappa_H_m, P0_H_Pa;
+  mutable std::vector<double> Y_m, P_Pa, dP;
+  // p = P / P0_H and dp/dY' at normalised separations Y'.
+  void operator()(const Eigen::VectorXd& Y, Eigen::VectorXd& p, Eigen::VectorXd& dp) const {
+    const auto n = static_cast<std::size_t>(Y.size());
+    Y_m.resize(n);
+    P_Pa.resize(n);
+    dP.resize(n);
+    for (std::size_t i = 0; i < n; ++i) Y_m[i] = Y[static_cast<Eigen::Index>(i)] * kappa_H_m;
+    law.evaluate(Y_m.data(), P_Pa.data(), dP.data(), n);
+    p.resize(Y.size());
+    dp.resize(Y.size());
+    const double ps = 1.0 / P0_H_Pa, ds = kappa_H_m / P0_H_Pa;
+    for (std::size_t i = 0; i < n; ++i) {
+      p[static_cast<Eigen::Index>(i)] = P_Pa[i] * ps;
+      dp[static_cast<Eigen::Index>(i)] = dP[i] * ds;
+    }
+  }
+};
+
+struct Estimate {
+  double P0_ratio, a_L_ratio, gamma;
+};
+
+// Compact-model estimate (Eqs. 17, 18, 13), capped by what the law can carry.
+Estimate estimate(double alpha, double tau, double max_p) {
+  const CorrelationCoefficients c;
+  Estimate e;
+  e.P0_ratio = correlation::p0_ratio_eq17(alpha, tau, c.eq17);
+  e.a_L_ratio = correlation::a_L_ratio_eq18(e.P0_ratio, c.eq18, c.eq18_branch_point);
+  e.gamma = std::max(0.3, correlation::gamma_eq13(e.P0_ratio, e.a_L_ratio));
+  const double cap = 0.8 * max_p;
+  if (e.P0_ratio > cap) e.P0_ratio = cap;
+  // load balance of the profile P0 (1 - xi^2)^gamma: 3 P0' a'^2 / (2 (1 + gamma)) = 1
+  e.a_L_ratio = std::sqrt(2.0 * (1.0 + e.gamma) / (3.0 * e.P0_ratio));
+  return e;
+}
+
+// Lagrange interpolation through the 4 nodes around [x_{i-1}, x_i].
+double interpolate(const std::vector<double>& x, const Eigen::VectorXd& f, int i, double xq) {
+  const int n = static_cast<int>(x.size());
+  int lo = std::clamp(i - 2, 0, n - 4);
+  double sum = 0.0;
+  for (int a = lo; a < lo + 4; ++a) {
+    double l = 1.0;
+    for (int b = lo; b < lo + 4; ++b)
+      if (b != a) l *= (xq - x[b]) / (x[a] - x[b]);
+    sum += l * f[a];
+  }
+  return sum;
+}
+
+struct Attempt {
+  bool converged = false;
+  std::string message;
+  int iterations = 0;
+  Eigen::VectorXd w, Y, p;
+  double u0 = 0.0;
+  double load_residual = 0.0;
+};
+
+// Newton with backtracking line search for the unknowns (w'_0..w'_N, u0').
+Attempt newton(const InfluenceOperator& op, double R, const Scaled& law_p,
+               const Estimate& est, int max_iterations, const Eigen::VectorXd* start_w,
+               double start_u0, double sep_for_P0, double max_dY) {
+  const int n = static_cast<int>(op.x.size());
+  const double c = 8.0 * R / (pi * pi);
+  const double cl = 3.0 * R * R;
+  Eigen::VectorXd r2(n);
+  for (int i = 0; i < n; ++i) r2[i] = 0.5 * (R * op.x[i]) * (R * op.x[i]);
+
+  Attempt a;
+  Eigen::VectorXd w(n), p(n), dp(n), Y(n), res(n + 1), step(n + 1);
+  double u0;
+  if (start_w) {
+    w = *start_w;
+    u0 = start_u0;
+  } else {
+    // Start: the compact model's profile (Eq. 12) through the elastic operator, and u0 from the
+    // separation at which the law carries the estimated P0.
+    Eigen::VectorXd pe(n);
+    for (int i = 0; i < n; ++i) {
+      const double xi = R * op.x[i] / est.a_L_ratio;
+      pe[i] = xi < 1.0 ? est.P0_ratio * std::pow(1.0 - xi * xi, est.gamma) : 0.0;
+    }
+    w = c * (op.G * pe);
+    u0 = w[0] - sep_for_P0;
+  }
+
+  auto residual = [&](const Eigen::VectorXd& wv, double u, Eigen::VectorXd& out) {
+    Y = wv.array() - u + r2.array();
+    law_p(Y, p, dp);
+    out.head(n) = wv - c * (op.G * p);
+    out[n] = cl * op.load.dot(p) - 1.0;
+  };
+
+  residual(w, u0, res);
+  double norm2 = res.squaredNorm();
+  Eigen::MatrixXd J(n + 1, n + 1);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXd w_trial(n), res_trial(n + 1);
+  for (int it = 0; it < max_iterations; ++it) {
+    a.iterations = it;
+    const double wscale = std::max(w.cwiseAbs().maxCoeff(), 1e-300);
+    if (std::abs(res[n]) <= 1e-12 && res.head(n).cwiseAbs().maxCoeff() <= 1e-12 * wscale) {
+      a.converged = true;
+      break;
+    }
+    // Jacobian: d/dw_j of w_i - c G_ij p_j is delta_ij - c G_ij dp_j (dY_j/dw_j = 1), and
+    // dY/du0 = -1; the load row is cl q_j dp_j.
+    J.topLeftCorner(n, n).noalias() = -c * (op.G * dp.asDiagonal());
+    J.topLeftCorner(n, n).diagonal().array() += 1.0;
+    J.topRightCorner(n, 1) = c * (op.G * dp);
+    J.bottomLeftCorner(1, n) = (cl * op.load.cwiseProduct(dp)).transpose();
+    J(n, n) = -cl * op.load.dot(dp);
+    lu.compute(J);
+    step = lu.solve(-res);
+    if (!step.allFinite()) {
+      a.message = "the Newton step is not finite (singular Jacobian)";
+      break;
+    }
+    // Step limit: no separation may move by more than max_dY (a few sigma) in one step. The
+    // asperity laws are exponential in Y/sigma, so a longer step says nothing about the residual
+    // and can throw the iterate deep into saturation (dP/dY = 0, a singular Jacobian).
+    double s = 1.0;
+    {
+      const double dY = (step.head(n).array() - step[n]).abs().maxCoeff();
+      if (dY > max_dY) s = max_dY / dY;
+    }
+    // Backtracking on 0.5 |res|^2: the Newton direction is a descent direction with slope -|res|^2.
+    bool accepted = false;
+    for (int k = 0; k < 40; ++k) {
+      w_trial = w + s * step.head(n);
+      const double u_trial = u0 + s * step[n];
+      residual(w_trial, u_trial, res_trial);
+      const double t2 = res_trial.squaredNorm();
+      if (std::isfinite(t2) && t2 <= (1.0 - 1e-4 * s) * norm2) {
+        w = w_trial;
+        u0 = u_trial;
+        res = res_trial;
+        norm2 = t2;
+        accepted = true;
+        break;
+      }
+      s *= 0.5;
+    }
+    if (!accepted) {
+      // No decrease: at the rounding level of the residual, or truly stuck.
+      residual(w, u0, res);
+      const double ws = std::max(w.cwiseAbs().maxCoeff(), 1e-300);
+      if (std::abs(res[n]) <= 1e-10 && res.head(n).cwiseAbs().maxCoeff() <= 1e-10 * ws) {
+        a.converged = true;
+      } else {
+        a.message = "the line search found no decrease of the residual";
+      }
+      a.iterations = it + 1;
+      break;
+    }
+    a.iterations = it + 1;
+  }
+  if (!a.converged && a.message.empty()) {
+    residual(w, u0, res);
+    const double ws = std::max(w.cwiseAbs().maxCoeff(), 1e-300);
+    if (std::abs(res[n]) <= 1e-12 && res.head(n).cwiseAbs().maxCoeff() <= 1e-12 * ws)
+      a.converged = true;
+    else
+      a.message = "Newton reached the iteration limit";
+  }
+  residual(w, u0, res);  // leaves Y, p consistent with w, u0
+  a.w = w;
+  a.Y = Y;
+  a.p = p;
+  a.u0 = u0;
+  a.load_residual = std::abs(res[n]);
+  return a;
+}
+
+std::string format(const char* what, double v) {
+  std::ostringstream o;
+  o.precision(4);
+  o << what << v;
+  return o.str();
+}
+
+}  // namespace
+
+int full_model_intervals(double tolerance, double alpha) {
+  require_in_range("tolerance", tolerance, "", 1e-6, 0.1);
+  // Second-order convergence, calibrated by the convergence table in
+  // tests/model/test_full_solver.cpp: about 42 intervals give 1e-3 (worst of P0', a_L', kappa'
+  // over alpha 1e-2..30). Near the Hertz limit the 1 % radius sits in an edge band narrowing
+  // like alpha^(2/3), which needs 1.6 times more.
+  const double base = alpha < 3e-3 ? 67.0 : 42.0;
+  const double n = base * std::pow(1e-3 / tolerance, 0.5);
+  return static_cast<int>(std::clamp(std::ceil(n), 16.0, 4000.0));
+}
+
+FullModelResult solve_full_model(const ContactParameters& contact, const AsperityLaw& law,
+                                 const FullModelOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
+  validate(contact);
+  require_positive("sigma_m", contact.sigma_m, "m");
+  require_in_range("tolerance", options.tolerance, "", 1e-6, 0.1);
+  if (options.intervals != 0) require_in_range("intervals", options.intervals, "", 8, 20000);
+  require_in_range("edge_pressure_limit", options.edge_pressure_limit, "", 1e-14, 1e-2);
+
+  FullModelResult out;
+  out.hertz = hertz_unchecked(contact.rho_m, contact.Eprime_Pa, contact.load_N);
+  out.groups = groups_of(contact, out.hertz);
+  const double alpha = out.groups.alpha, tau = out.groups.tau;
+  const double kH = out.hertz.kappa_H_m, P0H = out.hertz.P0_H_Pa;
+  Scaled law_p{law, kH, P0H, {}, {}, {}};
+
+  // The most pressure the law can carry (at its softening point, or deep overlap).
+  double max_p;
+  {
+    double Y = std::isfinite(law.softening_separation_m()) ? law.softening_separation_m()
+                                                           : -40.0 * contact.sigma_m;
+    double P, dP;
+    law.evaluate(&Y, &P, &dP, 1);
+    max_p = P / P0H;
+  }
+  const Estimate est = estimate(alpha, tau, max_p);
+  const double sep_for_P0 =
+      law.separation_for_pressure(est.P0_ratio * P0H, contact.sigma_m) / kH;
+
+  const int N = options.intervals ? options.intervals : full_model_intervals(options.tolerance, alpha);
+  // Domain: beyond the estimated edge the separation must grow by several sigma before P falls
+  // to 1e-6 P0; in Hertz units that is a few alpha: R'^2 ~ (1.05 a')^2 + 6 alpha (enlarged if short).
+  const double needed = std::sqrt(1.1025 * est.a_L_ratio * est.a_L_ratio + 6.0 * alpha);
+  int shape = 0;
+  while (shape + 1 < n_edge_fractions && est.a_L_ratio / edge_fractions[shape] < needed) ++shape;
+
+  const double lambda_scale = kH / (std::sqrt(2.0) * contact.sigma_m);
+  out.diagnostics.lambda_star = law.softening_separation_m() / (std::sqrt(2.0) * contact.sigma_m);
+  Attempt a;
+  std::shared_ptr<const InfluenceOperator> op;
+  double R = 0.0;
+  for (;; ++shape) {
+    RadialGridSpec spec;
+    spec.intervals = N;
+    spec.edge = edge_fractions[std::min(shape, n_edge_fractions - 1)];
+    spec.width = options.cluster_width > 0.0 ? options.cluster_width : cluster_width(alpha);
+    spec.concentration = options.cluster_concentration;
+    op = cached_influence_operator(spec);
+    R = est.a_L_ratio / spec.edge;
+    a = newton(*op, R, law_p, est, options.max_iterations, nullptr, 0.0, sep_for_P0, HUGE_VAL);
+    out.diagnostics.iterations += a.iterations;
+    if (!a.converged) {
+      // Fallback: the same Newton with each step limited to a few sigma of separation change
+      // (slower, but it cannot be thrown into saturation, where dP/dY = 0 and J is singular).
+      a = newton(*op, R, law_p, est, 4 * options.max_iterations, nullptr, 0.0, sep_for_P0,
+                 4.0 * contact.sigma_m / kH);
+      out.diagnostics.iterations += a.iterations;
+    }
+    if (!a.converged) break;
+    const double edge_ratio = a.p[N] / a.p[0];
+    if (edge_ratio <= options.edge_pressure_limit || shape + 1 >= n_edge_fractions) break;
+    ++out.diagnostics.domain_enlargements;
+  }
+
+  const int n = N + 1;
+  auto& d = out.diagnostics;
+  d.nodes = n;
+  d.domain_radius_m = R * out.hertz.a_H_m;
+  d.load_residual = a.load_residual;
+  d.min_lambda = a.Y.minCoeff() * lambda_scale;
+  d.edge_pressure_ratio = a.p[0] > 0 ? a.p[N] / a.p[0] : HUGE_VAL;
+
+  // Results (computed also for failed solves, for diagnosis; only a converged one is usable).
+  out.P0_ratio = a.p[0];
+  out.P0_Pa = a.p[0] * P0H;
+  out.u0_m = a.u0 * kH;
+  out.omega_b_center_m = a.w[0] * kH;
+  // a_L: P is monotone in Y, so the 1 % point is where Y reaches the separation carrying
+  // 0.01 P0; Y is smooth (unlike P), so it is interpolated (cubic) between nodes and the
+  // crossing found by bisection.
+  int i1 = -1;
+  for (int i = 1; i < n; ++i)
+    if (a.p[i] < 0.01 * a.p[0]) { i1 = i; break; }
+  double xL = 1.0;
+  if (i1 > 0 && a.p[0] > 0) {
+    const double Yt = law.separation_for_pressure(0.01 * out.P0_Pa, contact.sigma_m) / kH;
+    double lo = op->x[i1 - 1], hi = op->x[i1];
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (interpolate(op->x, a.Y, i1, mid) < Yt ? lo : hi) = mid;
+    }
+    xL = 0.5 * (lo + hi);
+  }
+  out.a_L_ratio = xL * R;
+  out.a_L_m = out.a_L_ratio * out.hertz.a_H_m;
+  const int iw = i1 > 0 ? i1 : N;
+  out.omega_b_edge_m = interpolate(op->x, a.w, iw, xL) * kH;
+  out.gamma = correlation::gamma_eq13(out.P0_ratio, out.a_L_ratio);
+  out.kappa_m = out.a_L_m * out.a_L_m / (2.0 * contact.rho_m) + out.omega_b_edge_m;
+  out.kappa_ratio = out.kappa_m / kH;
+
+  // Status, most serious first.
+  const double values[] = {out.P0_Pa, out.P0_ratio, out.a_L_m, out.gamma, out.omega_b_center_m,
+                           out.omega_b_edge_m, out.kappa_m, out.u0_m, d.load_residual};
+  const bool finite = std::all_of(std::begin(values), std::end(values),
+                                  [](double v) { return std::isfinite(v); });
+  if (a.converged && d.min_lambda < d.lambda_star) {
+    out.report.status = Status::outside_validity;
+    out.report.message = format("the solution needs lambda = ", d.min_lambda) +
+                         format(" below the softening point lambda* = ", d.lambda_star) +
+                         ", where the microhardness law's pressure decreases with overlap "
+                         "(c2 < 0): outside the model's validity";
+  } else if (!a.converged) {
+    out.report.status = Status::not_converged;
+    out.report.message = a.message + format(" (load residual ", a.load_residual) + ")";
+    if (d.min_lambda < d.lambda_star)
+      out.report.message += format("; iterates reached lambda = ", d.min_lambda) +
+                            format(" below the softening point lambda* = ", d.lambda_star);
+  } else if (!finite) {
+    out.report.status = Status::not_converged;
+    out.report.message = "a result is not finite";
+  } else if (!(d.edge_pressure_ratio <= options.edge_pressure_limit)) {
+    out.report.status = Status::not_converged;
+    out.report.message = format("the pressure at the largest domain edge is ", d.edge_pressure_ratio) +
+                         " P0, above the limit";
+  } else if (i1 < 0) {
+    out.report.status = Status::not_converged;
+    out.report.message = "the pressure never falls below 0.01 P0 on the domain";
+  }
+
+  if (options.profiles) {
+    RadialProfiles& pr = out.profiles;
+    const AsperityLocal probe = law.local(a.Y[0] * kH);
+    pr.has_microhardness = probe.has_microhardness;
+    pr.has_real_area = probe.has_real_area;
+    for (int i = 0; i < n; ++i) {
+      const double Ym = a.Y[i] * kH;
+      pr.r_m.push_back(op->x[i] * R * out.hertz.a_H_m);
+      pr.P_Pa.push_back(a.p[i] * P0H);
+      pr.omega_b_m.push_back(a.w[i] * kH);
+      pr.Y_m.push_back(Ym);
+      pr.lambda.push_back(a.Y[i] * lambda_scale);
+      const AsperityLocal l = law.local(Ym);
+      if (pr.has_microhardness) {
+        pr.H_mic_Pa.push_back(l.H_mic_Pa);
+        pr.a_s_m.push_back(l.a_s_m);
+      }
+      if (pr.has_real_area) pr.real_area_ratio.push_back(l.real_area_ratio);
+    }
+  }
+  d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return out;
+}
+
+FullModelResult solve_plastic(const ContactParameters& contact,
+                              const MicrohardnessParameters& hardness,
+                              const FullModelOptions& options) {
+  validate(contact);
+  const CmyPlasticLaw law(contact, hardness);
+  return solve_full_model(contact, law, options);
+}
+
+FullModelResult solve_greenwood_tripp(const ContactParameters& contact,
+                                      const GreenwoodTrippParameters& summits,
+                                      const FullModelOptions& options) {
+  const GreenwoodWilliamsonLaw law(contact, summits);
+  return solve_full_model(contact, law, options);
+}
+
+}  // namespace roughsphere

@@ -1,0 +1,89 @@
+#include "roughsphere/model/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "roughsphere/model/invalid_input.hpp"
+
+namespace roughsphere {
+
+std::vector<SweepCase> sweep_cases(const SweepGrid& g) {
+  std::vector<SweepCase> out;
+  out.reserve(g.alpha.size() * g.tau.size() * g.c2.size() * g.c1_over_Eprime.size());
+  for (double a : g.alpha)
+    for (double t : g.tau)
+      for (double c2 : g.c2)
+        for (double c1 : g.c1_over_Eprime) out.push_back({a, t, c2, c1});
+  return out;
+}
+
+ContactParameters sweep_contact(const SweepCase& c, const SweepOptions& o) {
+  ContactParameters p;
+  p.rho_m = o.rho_m;
+  p.Eprime_Pa = o.Eprime_Pa;
+  const double a_H = o.rho_m / c.tau;
+  p.load_N = 4.0 * o.Eprime_Pa * a_H * a_H * a_H / (3.0 * o.rho_m);
+  p.sigma_m = c.alpha * o.rho_m / (c.tau * c.tau);
+  p.slope = p.sigma_m > 0.0 && std::isfinite(p.sigma_m) ? lambert_fletcher_slope(p.sigma_m) : 0.0;
+  return p;
+}
+
+namespace {
+
+SweepRecord solve_case(const SweepCase& c, const SweepOptions& o, const FullModelOptions& mo) {
+  SweepRecord r;
+  r.inputs = c;
+  try {
+    require_positive("alpha", c.alpha, "");
+    require_positive("tau", c.tau, "");
+    require_positive("c1_over_Eprime", c.c1_over_Eprime, "");
+    r.contact = sweep_contact(c, o);
+    r.result = solve_plastic(r.contact, {c.c1_over_Eprime * o.Eprime_Pa, c.c2}, mo);
+  } catch (const InvalidInput& e) {
+    r.result = FullModelResult{};
+    r.result.report.status = Status::outside_validity;
+    r.result.report.message = std::string("invalid case: ") + e.what();
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<SweepRecord> run_sweep(const std::vector<SweepCase>& cases, const SweepOptions& o) {
+  require_positive("rho_m", o.rho_m, "m");
+  require_positive("Eprime_Pa", o.Eprime_Pa, "Pa");
+  FullModelOptions mo = o.model;
+  mo.profiles = false;
+  std::vector<SweepRecord> out(cases.size());
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads =
+      std::min<std::size_t>(o.threads > 0 ? static_cast<std::size_t>(o.threads) : hw,
+                            std::max<std::size_t>(1, cases.size()));
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex progress_mutex;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= cases.size()) return;
+      out[i] = solve_case(cases[i], o, mo);
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        o.progress(++done, cases.size());
+      }
+    }
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  return out;
+}
+
+}  // namespace roughsphere

@@ -1,0 +1,1 @@
+// placeholder (untracked, local build only)

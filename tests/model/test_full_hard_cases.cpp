@@ -1,0 +1,80 @@
+// The hard cases of issue 3: a sweep, not a few points. Every case either converges with the
+// load balanced to 1e-9 (relative) and the edge pressure below 1e-6 P0, or says it did not
+// (not_converged / outside_validity) with a message. No result marked converged holds a NaN.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "full_test_cases.hpp"
+#include "roughsphere/model/full_model.hpp"
+
+using namespace roughsphere;
+
+namespace {
+
+struct Tally {
+  std::map<std::string, int> counts;
+  int skipped = 0;
+  void check(const FullModelResult& r, const std::string& where) {
+    INFO(where << ": " << to_string(r.report.status) << " " << r.report.message);
+    ++counts[std::string(to_string(r.report.status))];
+    if (r.report.status == Status::converged) {
+      CHECK(r.diagnostics.load_residual <= 1e-9);
+      CHECK(r.diagnostics.edge_pressure_ratio < 1e-6);
+      for (double v : {r.P0_Pa, r.P0_ratio, r.a_L_m, r.a_L_ratio, r.gamma, r.omega_b_center_m,
+                       r.omega_b_edge_m, r.kappa_m, r.kappa_ratio, r.u0_m})
+        CHECK(std::isfinite(v));
+      CHECK(r.P0_ratio > 0.0);
+      CHECK(r.a_L_ratio > 0.0);
+    } else {
+      CHECK_FALSE(r.report.message.empty());
+    }
+  }
+  void print(const char* title) const {
+    std::printf("\n%s:\n", title);
+    for (const auto& [state, n] : counts) std::printf("  %-18s %5d\n", state.c_str(), n);
+    std::printf("  %-18s %5d  (sigma >= rho/10 or > 1 mm: not a physical contact)\n", "skipped", skipped);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("hard cases, plastic asperities: alpha 1e-4..1e3, tau 5..1e5, c2 -0.6..0, "
+          "c1/E' over two decades, loads mN..kN",
+          "[full][hard]") {
+  Tally tally;
+  for (double F : {1e-3, 1.0, 1e3})
+    for (double la = -4.0; la <= 3.0 + 1e-9; la += 0.5)
+      for (double tau : {5.0, 30.0, 300.0, 3e3, 3e4, 1e5})
+        for (double c2 : {-0.6, -0.4, -0.23, -0.1, 0.0})
+          for (double c1E : {0.005, 0.05, 0.5}) {
+            const double alpha = std::pow(10.0, la);
+            const ContactParameters c = test::contact_from_groups(alpha, tau, F);
+            if (c.sigma_m > 1e-3 || c.sigma_m >= 0.1 * c.rho_m) {
+              ++tally.skipped;
+              continue;
+            }
+            char where[160];
+            std::snprintf(where, sizeof where, "F %g N, alpha %g, tau %g, c2 %g, c1/E' %g", F, alpha,
+                          tau, c2, c1E);
+            tally.check(solve_plastic(c, {c1E * c.Eprime_Pa, c2}), where);
+          }
+  tally.print("Hard cases, plastic (CMY) asperities: cases per final state");
+  CHECK(tally.counts["converged"] > 0);
+}
+
+TEST_CASE("hard cases, Greenwood-Tripp: alpha 1e-4..1e3, mu 1..100", "[full][hard][gt]") {
+  Tally tally;
+  for (double la = -4.0; la <= 3.0 + 1e-9; la += 0.25)
+    for (double mu : {1.0, 4.0, 17.0, 100.0}) {
+      const double alpha = std::pow(10.0, la);
+      char where[96];
+      std::snprintf(where, sizeof where, "alpha %g, mu %g", alpha, mu);
+      tally.check(solve_greenwood_tripp(test::contact_from_alpha(alpha), {mu}), where);
+    }
+  tally.print("Hard cases, Greenwood-Tripp: cases per final state");
+  // The elastic law is monotone everywhere: nothing is outside validity.
+  CHECK(tally.counts["outside_validity"] == 0);
+}
