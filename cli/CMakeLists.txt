@@ -3,6 +3,8 @@ add_library(roughsphere_cli_lib STATIC
   contact_options.cpp
   solution_summary.cpp
   solve_command.cpp
+  full_model_options.cpp
+  profile_csv.cpp
 )
 target_include_directories(roughsphere_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(roughsphere_cli_lib

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "roughsphere/model/groups.hpp"
 #include "roughsphere/model/hertz.hpp"
 
@@ -45,6 +47,66 @@ SolutionSummary summarize_compact(const ContactParameters& contact, const Compac
   s.omega_b_edge_m = r.omega_b_edge_m;
   s.kappa_m = r.kappa_m;
   s.kappa_ratio = r.kappa_ratio;
+  return s;
+}
+
+namespace {
+
+SolutionSummary summarize_numerical(const char* model, const ContactParameters& contact,
+                                    const FullModelResult& r) {
+  SolutionSummary s;
+  s.model = model;
+  s.report = r.report;
+  s.inputs = contact;
+  s.alpha = r.groups.alpha;
+  s.tau = r.groups.tau;
+  s.a_H_m = r.hertz.a_H_m;
+  s.P0_H_Pa = r.hertz.P0_H_Pa;
+  s.P0_Pa = r.P0_Pa;
+  s.P0_ratio = r.P0_ratio;
+  s.a_L_m = r.a_L_m;
+  s.a_L_ratio = r.a_L_ratio;
+  s.gamma = r.gamma;
+  s.omega_b_edge_m = r.omega_b_edge_m;
+  s.kappa_m = r.kappa_m;
+  s.kappa_ratio = r.kappa_ratio;
+  const FullModelDiagnostics& d = r.diagnostics;
+  s.diagnostics["iterations"] = d.iterations;
+  s.diagnostics["load_residual"] = d.load_residual;
+  s.diagnostics["nodes"] = d.nodes;
+  s.diagnostics["seconds"] = d.seconds;
+  s.diagnostics["edge_pressure_ratio"] = d.edge_pressure_ratio;
+  s.diagnostics["domain_radius_m"] = d.domain_radius_m;
+  s.diagnostics["omega_b_center_m"] = r.omega_b_center_m;
+  s.diagnostics["u0_m"] = r.u0_m;
+  s.diagnostics["min_lambda"] = d.min_lambda;
+  // JSON has no infinity: the softening point is null when the law has none.
+  s.diagnostics["lambda_star"] =
+      std::isfinite(d.lambda_star) ? nlohmann::json(d.lambda_star) : nlohmann::json(nullptr);
+  return s;
+}
+
+}  // namespace
+
+SolutionSummary summarize_full(const ContactParameters& contact, const FullModelResult& r,
+                               const MicrohardnessParameters& hardness) {
+  SolutionSummary s = summarize_numerical("full", contact, r);
+  s.diagnostics["asperities"] = {{"law", "cmy_plastic"}, {"c1_Pa", hardness.c1_Pa}, {"c2", hardness.c2}};
+  return s;
+}
+
+SolutionSummary summarize_greenwood_tripp(const ContactParameters& contact,
+                                          const FullModelResult& r,
+                                          const GreenwoodTrippParameters& summits) {
+  SolutionSummary s = summarize_numerical("gt", contact, r);
+  const double mu = summits.mu > 0.0 ? summits.mu
+                                     : greenwood_tripp_mu(contact.sigma_m, contact.rho_m,
+                                                          summits.eta_per_m2, summits.beta_m);
+  s.diagnostics["asperities"] = {{"law", "greenwood_williamson"}, {"mu", mu}};
+  if (summits.mu == 0.0) {
+    s.diagnostics["asperities"]["eta_per_m2"] = summits.eta_per_m2;
+    s.diagnostics["asperities"]["beta_m"] = summits.beta_m;
+  }
   return s;
 }
 
@@ -92,6 +154,8 @@ std::string to_table(const SolutionSummary& s) {
   row("w_b(a_L) (edge deformation)", s.omega_b_edge_m, "m");
   row("kappa (compliance)", s.kappa_m, "m");
   row("kappa' = kappa/kappa_H", s.kappa_ratio, "");
+  for (const auto& [key, value] : s.diagnostics.items())
+    if (value.is_number()) out += fmt::format("  {:<26} {:>14.6g}\n", key, value.get<double>());
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "roughsphere/model/compact.hpp"
 #include "roughsphere/model/contact.hpp"
+#include "roughsphere/model/full_model.hpp"
 #include "roughsphere/model/status.hpp"
 
 namespace roughsphere::cli {
@@ -26,6 +27,13 @@ struct SolutionSummary {
 
 SolutionSummary summarize_hertz(const ContactParameters& contact);
 SolutionSummary summarize_compact(const ContactParameters& contact, const CompactResult& result);
+/// The full model with plastic asperities ("full") and Greenwood-Tripp ("gt"): the contract keys
+/// plus iterations, load_residual, nodes, seconds and the model's other diagnostics.
+SolutionSummary summarize_full(const ContactParameters& contact, const FullModelResult& result,
+                               const MicrohardnessParameters& hardness);
+SolutionSummary summarize_greenwood_tripp(const ContactParameters& contact,
+                                          const FullModelResult& result,
+                                          const GreenwoodTrippParameters& summits);
 
 /// The JSON contract of `roughsphere solve --json`.
 nlohmann::json to_json(const SolutionSummary& s);

@@ -4,17 +4,21 @@
 
 #include "exit_codes.hpp"
 #include "option_error.hpp"
+#include "roughsphere/model/invalid_input.hpp"
 #include "roughsphere/model/compact.hpp"
+#include "profile_csv.hpp"
 #include "solution_summary.hpp"
 
 namespace roughsphere::cli {
 
 SolveCommand::SolveCommand(CLI::App& app) {
   command_ = app.add_subcommand("solve", "solve one contact with one model");
-  command_->add_option("--model", model_, "hertz | compact")
-      ->check(CLI::IsMember({"hertz", "compact"}))
+  command_->add_option("--model", model_,
+                       "hertz | compact | full (plastic asperities, Eqs. 3-11) | gt (Greenwood-Tripp)")
+      ->check(CLI::IsMember({"hertz", "compact", "full", "gt"}))
       ->capture_default_str();
   contact_.register_on(*command_);
+  full_.register_on(*command_);
   command_->add_option("--radius-correlation", radius_correlation_,
                        "compact model's contact radius: eq18 (Eq. 18) | alt (alternative)")
       ->check(CLI::IsMember({"eq18", "alt"}))
@@ -23,9 +27,34 @@ SolveCommand::SolveCommand(CLI::App& app) {
 }
 
 int SolveCommand::run() const {
+  full_.check_used_by(model_);
   const ContactParameters contact = contact_.build();
   SolutionSummary summary;
-  if (model_ == "hertz") {
+  if (model_ == "full" || model_ == "gt") {
+    if (full_.profile) check_profile_target(*full_.profile, full_.force);  // fail before solving
+    FullModelResult result;
+    try {
+      const FullModelOptions options = full_.options();
+      if (model_ == "full") {
+        const MicrohardnessParameters hardness = full_.hardness();
+        result = solve_plastic(contact, hardness, options);
+        summary = summarize_full(contact, result, hardness);
+      } else {
+        const GreenwoodTrippParameters summits = full_.summits();
+        result = solve_greenwood_tripp(contact, summits, options);
+        summary = summarize_greenwood_tripp(contact, result, summits);
+      }
+    } catch (const InvalidInput& e) {
+      throw OptionError(full_option_for_parameter(e.parameter()), e.what());
+    }
+    if (full_.profile) {
+      if (result.report.usable())
+        write_profile_csv(*full_.profile, result.profiles, full_.force);
+      else
+        std::cerr << "roughsphere: no profile written: the solve is "
+                  << to_string(result.report.status) << '\n';
+    }
+  } else if (model_ == "hertz") {
     summary = summarize_hertz(contact);
   } else {
     CompactOptions options;

@@ -1,9 +1,10 @@
 #pragma once
-// `roughsphere solve --model hertz|compact ...`: one contact, one model.
+// `roughsphere solve --model hertz|compact|full|gt ...`: one contact, one model.
 #include <CLI/CLI.hpp>
 #include <string>
 
 #include "contact_options.hpp"
+#include "full_model_options.hpp"
 
 namespace roughsphere::cli {
 
@@ -16,6 +17,7 @@ class SolveCommand {
  private:
   CLI::App* command_;
   ContactOptions contact_;
+  FullModelCliOptions full_;
   std::string model_ = "compact";
   std::string radius_correlation_ = "eq18";
   bool json_ = false;
