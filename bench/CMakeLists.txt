@@ -1,1 +1,15 @@
+# Google Benchmark programs. Speed is measured here, never in tests. The machine is noisy: run
+# with --benchmark_repetitions=N and quote medians (--benchmark_report_aggregates_only=true).
+find_package(benchmark REQUIRED)
 
+# roughsphere_add_benchmark(<name> <sources...>)
+function(roughsphere_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE roughsphere::model benchmark::benchmark roughsphere_warnings)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endfunction()
+
+# The full numerical model: one solve (plastic and Greenwood-Tripp) and the 10,000-case sweep.
+roughsphere_add_benchmark(bench_full_model bench_full_model.cpp)
+# Speed against error over grid sizes; --benchmark_format=csv gives the table for the reports.
+roughsphere_add_benchmark(speed_vs_error speed_vs_error.cpp)
