@@ -24,3 +24,11 @@ roughsphere_add_test(test_model_foundation
 roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli roughsphere)
 roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp LIBS roughsphere::reports)
+
+# The full numerical model (issue 3).
+roughsphere_add_test(test_full_model
+  SOURCES model/test_full_influence.cpp model/test_full_laws.cpp model/test_full_solver.cpp
+          model/test_full_hard_cases.cpp model/test_full_sweep.cpp
+  LIBS roughsphere::model)
+roughsphere_add_test(test_cli_full SOURCES cli/test_cli_full.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_full roughsphere)
