@@ -8,6 +8,14 @@ target_link_libraries(roughsphere_catch_main PUBLIC Catch2::Catch2)
 # roughsphere_add_test(<name> SOURCES <files...> LIBS <targets...>)
 function(roughsphere_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  # A test whose sources are not in the tree (yet) is skipped with a warning instead of breaking
+  # the configure step for every other test.
+  foreach(src IN LISTS T_SOURCES)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+      message(WARNING "roughsphere_add_test(${name}): ${src} is missing; ${name} is not built")
+      return()
+    endif()
+  endforeach()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE roughsphere_catch_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
@@ -22,4 +30,6 @@ roughsphere_add_test(test_model_foundation
           model/test_bulk_deformation.cpp model/test_elliptic.cpp
   LIBS roughsphere::model)
 roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
-add_dependencies(test_cli roughsphere)
+if(TARGET test_cli)
+  add_dependencies(test_cli roughsphere)
+endif()
