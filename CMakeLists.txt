@@ -31,9 +31,13 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
+enable_language(C)  # FindHDF5 probes its C component with the C compiler
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(toml11 REQUIRED)
 
 add_subdirectory(units)
 add_subdirectory(model)
+add_subdirectory(datasets)
 add_subdirectory(cli)
 
 if(ROUGHSPHERE_BUILD_TESTS)

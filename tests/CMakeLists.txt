@@ -33,3 +33,6 @@ roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/run_cli.cpp LIB
 if(TARGET test_cli)
   add_dependencies(test_cli roughsphere)
 endif()
+roughsphere_add_test(test_datasets
+  SOURCES datasets/test_store.cpp datasets/test_h5dump.cpp datasets/test_sweep_table.cpp
+  LIBS roughsphere::datasets roughsphere_hdf5)

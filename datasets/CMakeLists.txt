@@ -1,0 +1,25 @@
+# The data-set library: the HDF5 store with provenance, the sweep table, CSV/TOML import and
+# export, and the seeded generator of synthetic sets. Depends on HDF5 and the units library, NOT
+# on the model (data flows datasets -> model).
+# HDF5 (C and C++ APIs) as one target, for this library and for tests that write files by hand.
+add_library(roughsphere_hdf5 INTERFACE)
+target_include_directories(roughsphere_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(roughsphere_hdf5 INTERFACE ${HDF5_DEFINITIONS} ${HDF5_CXX_DEFINITIONS})
+target_link_libraries(roughsphere_hdf5 INTERFACE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+
+add_library(roughsphere_datasets
+  src/data_error.cpp
+  src/dataset.cpp
+  src/atomic_file.cpp
+  src/hdf5_io.cpp
+  src/store.cpp
+  src/sweep_table.cpp
+)
+add_library(roughsphere::datasets ALIAS roughsphere_datasets)
+target_include_directories(roughsphere_datasets
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(roughsphere_datasets
+  PUBLIC roughsphere::units
+  PRIVATE roughsphere_hdf5 toml11::toml11 roughsphere_warnings)
+target_compile_features(roughsphere_datasets PUBLIC cxx_std_17)

@@ -1,0 +1,69 @@
+#pragma once
+// One data set: one specimen pair and surface (fixed materials, rho, sigma, m) measured at several
+// loads. Plain data, SI units, no dependence on the model library (data flows datasets -> model).
+// The HDF5 layout that stores it is documented in datasets/README.md.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace roughsphere::datasets {
+
+struct DataSet {
+  std::string name;       ///< group name in the file: letters, digits, '-', '_', '.'
+  std::string title;      ///< one line a human reads in a listing
+  std::string source;     ///< citation and DOI, or generator name, version and seed
+  bool synthetic = false; ///< true when the numbers were generated, not measured
+  std::string materials;  ///< e.g. "steel sphere / steel plate"
+
+  double E1_Pa = 0.0;  ///< Young's modulus of body 1, the sphere (Pa)
+  double nu1 = 0.0;    ///< Poisson's ratio of body 1 (dimensionless)
+  double E2_Pa = 0.0;  ///< Young's modulus of body 2, the rough plate (Pa)
+  double nu2 = 0.0;    ///< Poisson's ratio of body 2 (dimensionless)
+  double rho_m = 0.0;    ///< effective radius of curvature rho (m)
+  double sigma_m = 0.0;  ///< effective RMS roughness sigma (m)
+  double slope = 0.0;    ///< effective mean absolute asperity slope m (dimensionless)
+
+  // Microhardness of the softer body: Vickers correlation H_mic = c1 (d_v / 1 um)^c2 (Eq. 6), or
+  // one effective value H_mic. Either, both or neither may be known.
+  std::optional<double> c1_Pa;     ///< microhardness coefficient c1 (Pa)
+  std::optional<double> c2;        ///< microhardness exponent c2 (dimensionless), -1 < c2 <= 0
+  std::optional<double> H_mic_Pa;  ///< effective microhardness (Pa)
+  /// Greenwood-Tripp's mu = (8/3) sigma eta sqrt(2 rho beta) (dimensionless), when known.
+  std::optional<double> mu;
+
+  std::string digitized;  ///< the figure or table the points were read from ("" when not digitized)
+  std::string notes;      ///< free text: measurement method, scatter model, caveats
+
+  std::vector<double> load_N;  ///< normal load F per point (N)
+  /// Measured contact radius a_L per point (m); empty when not measured.
+  std::vector<double> contact_radius_m;
+  /// Measured compliance (approach) kappa per point (m); empty when not measured.
+  std::vector<double> compliance_m;
+  /// Standard uncertainty of each contact radius (m); empty when not given.
+  std::vector<double> contact_radius_uncertainty_m;
+  /// Standard uncertainty of each compliance (m); empty when not given.
+  std::vector<double> compliance_uncertainty_m;
+
+  std::size_t size() const noexcept { return load_N.size(); }
+  bool has_contact_radius() const noexcept { return !contact_radius_m.empty(); }
+  bool has_compliance() const noexcept { return !compliance_m.empty(); }
+};
+
+/// Every schema problem of a data set, one human-readable line each ("sigma_m = -1e-06 m must be
+/// >= 0"); empty when the set is valid. Checks: a valid name, non-empty title and source, finite
+/// and physical properties (E > 0, -1 < nu < 0.5, rho > 0, sigma >= 0, m > 0 when sigma > 0,
+/// c1 > 0 with c2 given and -1 < c2 <= 0, H_mic > 0, mu > 0), at least one point, loads finite and
+/// > 0, at least one measured quantity, every array the length of `load_N`, measurements finite
+/// and > 0, uncertainties finite and >= 0 and only beside their measurement.
+std::vector<std::string> validation_errors(const DataSet& set);
+
+/// Throws DataError(file, 0, ...) listing every problem of `validation_errors`, prefixed with the
+/// set's name; `file` names where the set came from or goes to.
+void validate(const DataSet& set, const std::string& file);
+
+/// True when `name` is a valid set name: 1 to 100 characters from [A-Za-z0-9._-], not starting
+/// with '.' or '-'.
+bool is_valid_set_name(const std::string& name);
+
+}  // namespace roughsphere::datasets
