@@ -14,6 +14,10 @@ add_library(roughsphere_datasets
   src/hdf5_io.cpp
   src/store.cpp
   src/sweep_table.cpp
+  src/number_format.cpp
+  src/csv_import.cpp
+  src/csv_export.cpp
+  src/metadata.cpp
 )
 add_library(roughsphere::datasets ALIAS roughsphere_datasets)
 target_include_directories(roughsphere_datasets

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <system_error>
 
@@ -69,6 +70,15 @@ void write_atomically(const fs::path& path, Overwrite overwrite,
     fs::remove(temporary, ignored);
     throw;
   }
+}
+
+void write_text_file(const fs::path& path, const std::string& text, Overwrite overwrite) {
+  write_atomically(path, overwrite, [&](const fs::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw DataError(path.string(), 0, "cannot write (disk full or no permission?)");
+  });
 }
 
 }  // namespace roughsphere::datasets

@@ -5,6 +5,7 @@
 
 #include "hdf5_io.hpp"
 #include "roughsphere/datasets/data_error.hpp"
+#include "roughsphere/datasets/number_format.hpp"
 #include "roughsphere/units/units.hpp"
 
 namespace roughsphere::datasets {
@@ -106,8 +107,7 @@ DataSet read_group(const H5::Group& g, const std::string& name, const std::strin
     } catch (const units::UnitError& e) {
       detail::fail(at, e.what());
     }
-    if (factor != 1.0)
-      for (double& v : values) v *= factor;
+    for (double& v : values) v = apply_unit_factor(v, factor);
     s.*(spec.field) = std::move(values);
   }
   validate(s, file);

@@ -4,6 +4,7 @@
 // renamed (overwrite) into place.
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace roughsphere::datasets {
 
@@ -15,5 +16,8 @@ enum class Overwrite { refuse, allow };
 /// temporary file is removed and `path` is left as it was. The target's directory must exist.
 void write_atomically(const std::filesystem::path& path, Overwrite overwrite,
                       const std::function<void(const std::filesystem::path& temporary)>& write);
+
+/// Writes `text` to `path` with write_atomically (binary, exactly these bytes).
+void write_text_file(const std::filesystem::path& path, const std::string& text, Overwrite overwrite);
 
 }  // namespace roughsphere::datasets

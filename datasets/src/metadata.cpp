@@ -1,0 +1,281 @@
+#include "roughsphere/datasets/metadata.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <toml.hpp>
+
+#include "roughsphere/datasets/data_error.hpp"
+#include "roughsphere/datasets/number_format.hpp"
+#include "roughsphere/units/units.hpp"
+
+namespace roughsphere::datasets {
+namespace {
+
+using units::Dimension;
+
+struct KeySpec {
+  const char* key;
+  bool required;
+  const char* expects;  // for the message about a missing or mistyped key
+};
+constexpr std::array<KeySpec, 18> keys{{
+    {"name", true, "a set name (letters, digits, '.', '_', '-')"},
+    {"title", true, "a one-line description"},
+    {"source", true, "a citation and DOI, or generator name, version and seed"},
+    {"synthetic", true, "true or false"},
+    {"materials", true, "a string such as \"steel sphere / copper plate\""},
+    {"E1", true, "Young's modulus of the sphere, e.g. \"207 GPa\""},
+    {"nu1", true, "Poisson's ratio of the sphere, e.g. 0.3"},
+    {"E2", true, "Young's modulus of the plate, e.g. \"119 GPa\""},
+    {"nu2", true, "Poisson's ratio of the plate, e.g. 0.33"},
+    {"rho", true, "effective radius of curvature (the sphere's radius on a flat), e.g. \"12.7 mm\""},
+    {"sigma", true, "effective RMS roughness, e.g. \"1.2 um\""},
+    {"m", true, "effective asperity slope (dimensionless); Lambert-Fletcher: 0.076 (sigma/1um)^0.52"},
+    {"c1", false, "microhardness coefficient, e.g. \"6.27 GPa\""},
+    {"c2", false, "microhardness exponent, e.g. -0.23"},
+    {"H_mic", false, "effective microhardness, e.g. \"2.5 GPa\""},
+    {"mu", false, "Greenwood-Tripp's mu (dimensionless)"},
+    {"digitized", false, "the figure or table the points were read from"},
+    {"notes", false, "free text"},
+}};
+
+const KeySpec* find_key(const std::string& k) {
+  for (const auto& s : keys)
+    if (k == s.key) return &s;
+  return nullptr;
+}
+
+std::string key_list() {
+  std::string s;
+  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + std::string(k.key);
+  return s + ", [webplotdigitizer]";
+}
+
+class Reader {
+ public:
+  Reader(const toml::value& root, std::string file) : root_(root), file_(std::move(file)) {}
+
+  std::size_t line_of(const toml::value& v) const { return v.location().line(); }
+
+  const toml::value* get(const char* key) const {
+    const auto& table = root_.as_table();
+    const auto it = table.find(key);
+    if (it == table.end()) {
+      const KeySpec* spec = find_key(key);
+      if (spec && spec->required)
+        throw DataError(file_, 0, "missing required attribute '" + std::string(key) + "' (" +
+                                      spec->expects + ")");
+      return nullptr;
+    }
+    return &it->second;
+  }
+
+  [[noreturn]] void type_error(const char* key, const toml::value& v) const {
+    throw DataError(file_, line_of(v), "'" + std::string(key) + "' must be " + find_key(key)->expects);
+  }
+
+  std::string text(const char* key) const {
+    const toml::value* v = get(key);
+    if (!v) return {};
+    if (!v->is_string()) type_error(key, *v);
+    return v->as_string().str;
+  }
+
+  bool boolean(const char* key) const {
+    const toml::value* v = get(key);
+    if (!v->is_boolean()) type_error(key, *v);
+    return v->as_boolean();
+  }
+
+  std::optional<double> quantity(const char* key, Dimension d) const {
+    const toml::value* v = get(key);
+    if (!v) return std::nullopt;
+    double x = 0.0;
+    if (v->is_floating()) {
+      x = v->as_floating();
+    } else if (v->is_integer()) {
+      x = static_cast<double>(v->as_integer());
+    } else if (v->is_string()) {
+      try {
+        x = units::parse_quantity(v->as_string().str, d);
+      } catch (const units::UnitError& e) {
+        throw DataError(file_, line_of(*v), "'" + std::string(key) + "': " + e.what());
+      }
+    } else {
+      type_error(key, *v);
+    }
+    if (!std::isfinite(x)) throw DataError(file_, line_of(*v), "'" + std::string(key) + "' is not finite");
+    return x;
+  }
+
+  // Range checks here, where the line is known; validate() repeats them as a backstop.
+  void require(bool ok, const char* key, const std::string& message) const {
+    if (!ok) throw DataError(file_, line_of(*get(key)), "'" + std::string(key) + "' " + message);
+  }
+
+ private:
+  const toml::value& root_;
+  std::string file_;
+};
+
+}  // namespace
+
+ImportMetadata read_metadata_toml(const std::filesystem::path& path) {
+  ImportMetadata meta;
+  meta.file = path.string();
+  const std::string& file = meta.file;
+  if (!std::filesystem::is_regular_file(path)) throw DataError(file, 0, "no such file");
+  toml::value root;
+  try {
+    root = toml::parse(path.string());
+  } catch (const toml::syntax_error& e) {
+    std::string what = e.what();
+    const auto nl = what.find('\n');
+    throw DataError(file, e.location().line(), "TOML syntax error: " + what.substr(0, nl));
+  } catch (const std::exception& e) {
+    throw DataError(file, 0, std::string("cannot read TOML: ") + e.what());
+  }
+
+  for (const auto& [k, v] : root.as_table()) {
+    if (k == "webplotdigitizer") continue;
+    if (!find_key(k))
+      throw DataError(file, v.location().line(), "unknown key '" + k + "' (known: " + key_list() + ")");
+  }
+
+  const Reader r(root, file);
+  DataSet& s = meta.set;
+  s.name = r.text("name");
+  meta.name_line = r.line_of(*r.get("name"));
+  r.require(is_valid_set_name(s.name), "name",
+            "= '" + s.name + "' is not a valid set name (1 to 100 of A-Z a-z 0-9 . _ -)");
+  s.title = r.text("title");
+  r.require(!s.title.empty(), "title", "is empty");
+  s.source = r.text("source");
+  r.require(!s.source.empty(), "source", "is empty");
+  s.synthetic = r.boolean("synthetic");
+  s.materials = r.text("materials");
+
+  s.E1_Pa = *r.quantity("E1", Dimension::pressure);
+  r.require(s.E1_Pa > 0, "E1", "must be > 0 Pa");
+  s.nu1 = *r.quantity("nu1", Dimension::dimensionless);
+  r.require(s.nu1 > -1 && s.nu1 < 0.5, "nu1", "must be a Poisson's ratio, -1 < nu < 0.5");
+  s.E2_Pa = *r.quantity("E2", Dimension::pressure);
+  r.require(s.E2_Pa > 0, "E2", "must be > 0 Pa");
+  s.nu2 = *r.quantity("nu2", Dimension::dimensionless);
+  r.require(s.nu2 > -1 && s.nu2 < 0.5, "nu2", "must be a Poisson's ratio, -1 < nu < 0.5");
+  s.rho_m = *r.quantity("rho", Dimension::length);
+  r.require(s.rho_m > 0, "rho", "must be > 0 m");
+  s.sigma_m = *r.quantity("sigma", Dimension::length);
+  r.require(s.sigma_m >= 0, "sigma", "must be >= 0 m");
+  s.slope = *r.quantity("m", Dimension::dimensionless);
+  r.require(s.slope > 0 || s.sigma_m == 0, "m", "must be > 0 for a rough surface");
+  s.c1_Pa = r.quantity("c1", Dimension::pressure);
+  s.c2 = r.quantity("c2", Dimension::dimensionless);
+  if (s.c1_Pa) r.require(*s.c1_Pa > 0, "c1", "must be > 0 Pa");
+  if (s.c2) r.require(*s.c2 > -1 && *s.c2 <= 0, "c2", "must be in -1 < c2 <= 0");
+  if (s.c1_Pa.has_value() != s.c2.has_value())
+    r.require(false, s.c1_Pa ? "c1" : "c2", "needs its partner: give both c1 and c2, or neither");
+  s.H_mic_Pa = r.quantity("H_mic", Dimension::pressure);
+  if (s.H_mic_Pa) r.require(*s.H_mic_Pa > 0, "H_mic", "must be > 0 Pa");
+  s.mu = r.quantity("mu", Dimension::dimensionless);
+  if (s.mu) r.require(*s.mu > 0, "mu", "must be > 0");
+  s.digitized = r.text("digitized");
+  s.notes = r.text("notes");
+
+  const auto& table = root.as_table();
+  if (const auto it = table.find("webplotdigitizer"); it != table.end()) {
+    const toml::value& w = it->second;
+    const std::size_t line = w.location().line();
+    if (!w.is_table())
+      throw DataError(file, line, "[webplotdigitizer] must be a table with x and y");
+    WebPlotDigitizerAxes axes;
+    axes.line = line;
+    for (const auto& [k, v] : w.as_table()) {
+      if (k != "x" && k != "y")
+        throw DataError(file, v.location().line(), "unknown key '" + k + "' in [webplotdigitizer] (known: x, y)");
+      if (!v.is_string())
+        throw DataError(file, v.location().line(), "webplotdigitizer." + k +
+                                                       " must be a label such as \"load [N]\"");
+      (k == "x" ? axes.x : axes.y) = v.as_string().str;
+    }
+    if (axes.x.empty() || axes.y.empty())
+      throw DataError(file, line, "[webplotdigitizer] needs both x and y, e.g. x = \"load [N]\", "
+                                  "y = \"contact_radius [mm]\"");
+    meta.webplotdigitizer = axes;
+  }
+  return meta;
+}
+
+DataSet import_data_set(const std::filesystem::path& csv, const ImportMetadata& meta) {
+  const PointTable points =
+      meta.webplotdigitizer
+          ? read_webplotdigitizer_csv(csv, meta.webplotdigitizer->x, meta.webplotdigitizer->y,
+                                      meta.file, meta.webplotdigitizer->line)
+          : read_points_csv(csv);
+  DataSet s = meta.set;
+  s.load_N = points.load_N;
+  s.contact_radius_m = points.contact_radius_m;
+  s.compliance_m = points.compliance_m;
+  s.contact_radius_uncertainty_m = points.contact_radius_uncertainty_m;
+  s.compliance_uncertainty_m = points.compliance_uncertainty_m;
+  validate(s, csv.string() + " with " + meta.file);
+  return s;
+}
+
+namespace {
+std::string toml_string(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+// A TOML float: shortest round-trip digits, with ".0" added where they would read as an integer.
+std::string toml_number(double x) {
+  std::string s = shortest_repr(x);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+}  // namespace
+
+std::string to_metadata_toml(const DataSet& s) {
+  std::string t = "# Attributes of data set '" + s.name + "' (roughsphere datasets export). Numbers in SI.\n";
+  auto line = [&](const char* key, const std::string& value) { t += std::string(key) + " = " + value + "\n"; };
+  line("name", toml_string(s.name));
+  line("title", toml_string(s.title));
+  line("source", toml_string(s.source));
+  line("synthetic", s.synthetic ? "true" : "false");
+  line("materials", toml_string(s.materials));
+  line("E1", toml_number(s.E1_Pa) + "  # Pa");
+  line("nu1", toml_number(s.nu1));
+  line("E2", toml_number(s.E2_Pa) + "  # Pa");
+  line("nu2", toml_number(s.nu2));
+  line("rho", toml_number(s.rho_m) + "  # m");
+  line("sigma", toml_number(s.sigma_m) + "  # m");
+  line("m", toml_number(s.slope));
+  if (s.c1_Pa) line("c1", toml_number(*s.c1_Pa) + "  # Pa");
+  if (s.c2) line("c2", toml_number(*s.c2));
+  if (s.H_mic_Pa) line("H_mic", toml_number(*s.H_mic_Pa) + "  # Pa");
+  if (s.mu) line("mu", toml_number(*s.mu));
+  if (!s.digitized.empty()) line("digitized", toml_string(s.digitized));
+  if (!s.notes.empty()) line("notes", toml_string(s.notes));
+  return t;
+}
+
+}  // namespace roughsphere::datasets
