@@ -18,7 +18,13 @@ add_library(roughsphere_datasets
   src/csv_import.cpp
   src/csv_export.cpp
   src/metadata.cpp
+  src/portable_random.cpp
+  src/generator.cpp
+  src/synthetic_families.cpp
 )
+# The portable normal deviates must not change with the compiler's choice to fuse a*b+c.
+set_source_files_properties(src/portable_random.cpp src/generator.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 add_library(roughsphere::datasets ALIAS roughsphere_datasets)
 target_include_directories(roughsphere_datasets
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

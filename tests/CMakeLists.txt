@@ -35,5 +35,5 @@ if(TARGET test_cli)
 endif()
 roughsphere_add_test(test_datasets
   SOURCES datasets/test_store.cpp datasets/test_h5dump.cpp datasets/test_sweep_table.cpp
-          datasets/test_import.cpp
+          datasets/test_import.cpp datasets/test_generator.cpp
   LIBS roughsphere::datasets roughsphere_hdf5)
