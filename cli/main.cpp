@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "datasets_command.hpp"
 #include "exit_codes.hpp"
 #include "option_error.hpp"
 #include "roughsphere/model/invalid_input.hpp"
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"roughsphere: a smooth elastic sphere on a rough flat (Bahrami, Yovanovich & Culham 2005)"};
   app.require_subcommand(1);
   SolveCommand solve(app);
+  DatasetsCommand datasets(app);
 
   try {
     app.parse(argc, argv);
@@ -27,6 +29,7 @@ int main(int argc, char** argv) {
 
   try {
     if (solve.selected()) return solve.run();
+    if (datasets.selected()) return datasets.run();
   } catch (const OptionError& e) {
     std::cerr << "roughsphere: " << e.what() << '\n';
     return exit_bad_input;

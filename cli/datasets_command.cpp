@@ -1,0 +1,263 @@
+#include "datasets_command.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "datasets_summary.hpp"
+#include "datasets_truth.hpp"
+#include "exit_codes.hpp"
+#include "option_error.hpp"
+#include "roughsphere/datasets/csv_export.hpp"
+#include "roughsphere/datasets/data_error.hpp"
+#include "roughsphere/datasets/generator.hpp"
+#include "roughsphere/datasets/metadata.hpp"
+#include "roughsphere/datasets/store.hpp"
+#include "roughsphere/model/invalid_input.hpp"
+
+#ifndef ROUGHSPHERE_DATA_DIR
+#define ROUGHSPHERE_DATA_DIR "datasets/data"
+#endif
+#ifndef ROUGHSPHERE_VERSION
+#define ROUGHSPHERE_VERSION "unknown"
+#endif
+
+namespace roughsphere::cli {
+namespace fs = std::filesystem;
+using datasets::DataError;
+using datasets::DataFile;
+using datasets::DataSet;
+using datasets::Overwrite;
+
+std::string default_data_dir() {
+  if (const char* env = std::getenv("ROUGHSPHERE_DATA_DIR"); env && *env) return env;
+  return ROUGHSPHERE_DATA_DIR;
+}
+
+namespace {
+
+// The data-set files to read: the ones named, or every data-set file of the default folder
+// (sweep tables there are skipped by their schema attribute).
+std::vector<DataFile> load_files(const std::vector<std::string>& named) {
+  std::vector<DataFile> files;
+  if (!named.empty()) {
+    for (const auto& f : named) files.push_back(datasets::read_data_file(f));
+    return files;
+  }
+  const fs::path dir = default_data_dir();
+  if (!fs::is_directory(dir))
+    throw DataError(dir.string(), 0, "data folder does not exist (name files, or set ROUGHSPHERE_DATA_DIR)");
+  std::vector<fs::path> paths;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".h5") paths.push_back(e.path());
+  std::sort(paths.begin(), paths.end());
+  for (const auto& p : paths) {
+    try {
+      files.push_back(datasets::read_data_file(p));
+    } catch (const DataError& e) {
+      // A sweep table shares the folder; anything else wrong with a file is an error.
+      if (std::string(e.what()).find("is 'roughsphere-sweep'") == std::string::npos) throw;
+    }
+  }
+  return files;
+}
+
+Overwrite overwrite_if(bool force) { return force ? Overwrite::allow : Overwrite::refuse; }
+
+}  // namespace
+
+DatasetsCommand::DatasetsCommand(CLI::App& app) {
+  command_ = app.add_subcommand("datasets", "the data-set store: import, export, list, show, validate, generate");
+  command_->require_subcommand(1);
+
+  import_ = command_->add_subcommand("import", "import points (CSV or WebPlotDigitizer CSV) + TOML metadata into an HDF5 file");
+  import_->add_option("--csv", csv_files_, "points: CSV with header 'load [N], contact_radius [mm], ...', or a "
+                                           "WebPlotDigitizer export (metadata has [webplotdigitizer]); repeatable")
+      ->required();
+  import_->add_option("--meta", meta_files_, "TOML metadata, one per --csv, in the same order")->required();
+  import_->add_option("--out", out_file_, "HDF5 file to write")->required();
+  import_->add_flag("--append", append_, "add the sets to an existing file (names must be new)");
+  import_->add_flag("--force", force_, "replace an existing file");
+
+  export_ = command_->add_subcommand("export", "export one set's points to CSV (SI units, exact numbers)");
+  export_->add_option("file", export_file_, "HDF5 data-set file")->required();
+  export_->add_option("--set", export_set_, "set name (may be omitted when the file holds one set)");
+  export_->add_option("--csv", export_csv_, "CSV to write, or - for standard output")->required();
+  export_->add_option("--meta", export_meta_, "also write the set's attributes as TOML metadata");
+  export_->add_flag("--force", force_, "replace existing files");
+
+  list_ = command_->add_subcommand("list", "every set with source, synthetic flag, point count, alpha and tau range");
+  list_->add_option("files", files_, "HDF5 data-set files (default: every .h5 in the data folder)");
+  list_->add_flag("--json", json_, "print one JSON object");
+
+  show_ = command_->add_subcommand("show", "one set: attributes and points with alpha and tau");
+  show_->add_option("name", show_name_, "set name")->required();
+  show_->add_option("files", files_, "HDF5 data-set files to search (default: the data folder)");
+  show_->add_flag("--json", json_, "print one JSON object");
+
+  validate_ = command_->add_subcommand("validate", "check files against the schema (exit 2 on the first bad file)");
+  validate_->add_option("files", files_, "HDF5 data-set files (default: the data folder)");
+
+  generate_ = command_->add_subcommand("generate", "generate the synthetic measurement-style sets (seeded, reproducible)");
+  generate_->add_option("--out", out_dir_, "folder to write synthetic-<truth>.h5 files into")->required();
+  seed_ = datasets::default_master_seed;
+  generate_->add_option("--seed", seed_, "master seed")->capture_default_str();
+  generate_->add_option("--truth", truth_, "use this truth model for every family (e.g. compact, for a test run)");
+  generate_->add_flag("--force", force_, "replace existing files");
+}
+
+int DatasetsCommand::run() const {
+  try {
+    if (import_->parsed()) return run_import();
+    if (export_->parsed()) return run_export();
+    if (list_->parsed()) return run_list();
+    if (show_->parsed()) return run_show();
+    if (validate_->parsed()) return run_validate();
+    if (generate_->parsed()) return run_generate();
+  } catch (const DataError& e) {
+    std::cerr << "roughsphere datasets: " << e.what() << '\n';
+    return exit_bad_input;
+  } catch (const OptionError& e) {
+    std::cerr << "roughsphere datasets: " << e.what() << '\n';
+    return exit_bad_input;
+  } catch (const InvalidInput& e) {
+    std::cerr << "roughsphere datasets: " << e.what() << '\n';
+    return exit_bad_input;
+  }
+  return exit_bad_input;
+}
+
+int DatasetsCommand::run_import() const {
+  if (csv_files_.size() != meta_files_.size())
+    throw OptionError("--meta", "give one --meta per --csv (" + std::to_string(csv_files_.size()) +
+                                    " --csv, " + std::to_string(meta_files_.size()) + " --meta)");
+  if (append_ && force_) throw OptionError("--append", "cannot be combined with --force");
+  std::vector<DataSet> sets;
+  std::map<std::string, std::string> existing;  // name -> where it is defined
+  const bool appending = append_ && fs::exists(out_file_);
+  if (appending)
+    for (DataSet& s : datasets::read_data_file(out_file_).sets) {
+      existing[s.name] = out_file_;
+      sets.push_back(std::move(s));
+    }
+  else if (fs::exists(out_file_) && !force_)
+    throw DataError(out_file_, 0, "file exists; not overwritten (pass --force to replace it, or --append)");
+
+  for (std::size_t i = 0; i < csv_files_.size(); ++i) {
+    const datasets::ImportMetadata meta = datasets::read_metadata_toml(meta_files_[i]);
+    const std::string here = meta.file + ":" + std::to_string(meta.name_line);
+    if (const auto it = existing.find(meta.set.name); it != existing.end())
+      throw DataError(meta.file, meta.name_line,
+                      "duplicate set name '" + meta.set.name + "': already in " + it->second);
+    existing[meta.set.name] = here;
+    sets.push_back(datasets::import_data_set(csv_files_[i], meta));
+  }
+  datasets::write_data_file(out_file_, sets, appending || force_ ? Overwrite::allow : Overwrite::refuse);
+  std::cout << "wrote " << out_file_ << ": " << sets.size() << " set(s), " << csv_files_.size()
+            << " imported\n";
+  return exit_ok;
+}
+
+int DatasetsCommand::run_export() const {
+  const DataFile f = datasets::read_data_file(export_file_);
+  const DataSet* s = nullptr;
+  if (export_set_.empty()) {
+    if (f.sets.size() != 1) {
+      std::string names;
+      for (const auto& x : f.sets) names += (names.empty() ? "" : ", ") + x.name;
+      throw OptionError("--set", "the file holds " + std::to_string(f.sets.size()) + " sets; name one of: " + names);
+    }
+    s = &f.sets.front();
+  } else if (!(s = f.find(export_set_))) {
+    throw DataError(export_file_, 0, "no set named '" + export_set_ + "'");
+  }
+  const std::string comment = "set '" + s->name + "' exported from " + export_file_ +
+                              " by roughsphere " ROUGHSPHERE_VERSION " (values in SI)";
+  const std::string csv = datasets::to_points_csv(*s, comment);
+  if (export_csv_ == "-")
+    std::cout << csv;
+  else
+    datasets::write_text_file(export_csv_, csv, overwrite_if(force_));
+  if (!export_meta_.empty()) datasets::write_text_file(export_meta_, datasets::to_metadata_toml(*s), overwrite_if(force_));
+  return exit_ok;
+}
+
+int DatasetsCommand::run_list() const {
+  const std::vector<DataFile> files = load_files(files_);
+  if (json_) {
+    nlohmann::json j{{"files", nlohmann::json::array()}};
+    for (const auto& f : files) {
+      nlohmann::json sets = nlohmann::json::array();
+      for (const auto& s : f.sets) sets.push_back(set_summary_json(s));
+      j["files"].push_back({{"path", f.path}, {"sets", std::move(sets)}});
+    }
+    std::cout << j.dump(2) << '\n';
+    return exit_ok;
+  }
+  for (const auto& f : files) {
+    std::cout << f.path << " (" << f.sets.size() << " set" << (f.sets.size() == 1 ? "" : "s") << ")\n";
+    for (const auto& s : f.sets) std::cout << set_summary_line(s);
+  }
+  if (files.empty()) std::cout << "no data-set files\n";
+  return exit_ok;
+}
+
+int DatasetsCommand::run_show() const {
+  for (const auto& f : load_files(files_))
+    if (const DataSet* s = f.find(show_name_)) {
+      if (json_)
+        std::cout << set_details_json(*s, f.path).dump(2) << '\n';
+      else
+        std::cout << set_details_text(*s, f.path);
+      return exit_ok;
+    }
+  throw DataError(files_.empty() ? default_data_dir() : files_.front(), 0,
+                  "no set named '" + show_name_ + "'" + (files_.size() > 1 ? " in the files given" : ""));
+}
+
+int DatasetsCommand::run_validate() const {
+  const std::vector<DataFile> files = load_files(files_);
+  std::size_t sets = 0;
+  for (const auto& f : files) {
+    for (const auto& s : f.sets) point_groups(s);  // the model accepts every point, too
+    sets += f.sets.size();
+    std::cout << "ok " << f.path << " (" << f.sets.size() << " sets)\n";
+  }
+  std::cout << files.size() << " file(s), " << sets << " set(s) valid\n";
+  return exit_ok;
+}
+
+int DatasetsCommand::run_generate() const {
+  if (!fs::is_directory(out_dir_)) throw OptionError("--out", "'" + out_dir_ + "' is not a folder");
+  datasets::GeneratorOptions options;
+  options.master_seed = seed_;
+  options.program_version = ROUGHSPHERE_VERSION;
+  options.truths = datasets_truth_models();
+  if (!truth_.empty()) {
+    if (!options.truths.count(truth_)) {
+      std::string names;
+      for (const auto& [n, m] : options.truths) names += (names.empty() ? "" : ", ") + n;
+      throw OptionError("--truth", "unknown truth model '" + truth_ + "' (available: " + names + ")");
+    }
+    options.truth_override = truth_;
+  }
+  const auto files = datasets::generate_synthetic_sets(datasets::shipped_families(), options);
+  // Refuse before writing anything, so that a run never leaves some files new and some old.
+  if (!force_)
+    for (const auto& [name, sets] : files)
+      if (fs::exists(fs::path(out_dir_) / name))
+        throw DataError((fs::path(out_dir_) / name).string(), 0,
+                        "file exists; not overwritten (pass --force to replace it)");
+  for (const auto& [name, sets] : files) {
+    const fs::path path = fs::path(out_dir_) / name;
+    datasets::write_data_file(path, sets, overwrite_if(force_));
+    std::size_t points = 0;
+    for (const auto& s : sets) points += s.size();
+    std::cout << "wrote " << path.string() << ": " << sets.size() << " sets, " << points << " points\n";
+  }
+  return exit_ok;
+}
+
+}  // namespace roughsphere::cli

@@ -1,0 +1,134 @@
+#include "datasets_summary.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "datasets_truth.hpp"
+#include "roughsphere/model/groups.hpp"
+#include "roughsphere/model/hertz.hpp"
+
+namespace roughsphere::cli {
+namespace {
+
+struct Range {
+  double min, max;
+};
+template <class F>
+Range range_of(const std::vector<PointGroups>& g, F value) {
+  Range r{value(g.front()), value(g.front())};
+  for (const auto& p : g) r = {std::min(r.min, value(p)), std::max(r.max, value(p))};
+  return r;
+}
+
+nlohmann::json optional_number(const std::optional<double>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
+
+std::vector<std::string> quantities(const datasets::DataSet& s) {
+  std::vector<std::string> q;
+  if (s.has_contact_radius()) q.emplace_back("contact_radius");
+  if (s.has_compliance()) q.emplace_back("compliance");
+  return q;
+}
+
+}  // namespace
+
+std::vector<PointGroups> point_groups(const datasets::DataSet& set) {
+  std::vector<PointGroups> out;
+  for (const double F : set.load_N) {
+    const ContactParameters c = contact_of(set, F);
+    const HertzResult h = hertz(c);
+    const DimensionlessGroups g = groups_of(c, h);
+    out.push_back({h.a_H_m, g.alpha, g.tau});
+  }
+  return out;
+}
+
+nlohmann::json set_summary_json(const datasets::DataSet& s) {
+  const auto g = point_groups(s);
+  const Range alpha = range_of(g, [](const PointGroups& p) { return p.alpha; });
+  const Range tau = range_of(g, [](const PointGroups& p) { return p.tau; });
+  const auto [lo, hi] = std::minmax_element(s.load_N.begin(), s.load_N.end());
+  return {{"name", s.name},
+          {"title", s.title},
+          {"source", s.source},
+          {"synthetic", s.synthetic},
+          {"materials", s.materials},
+          {"point_count", s.size()},
+          {"quantities", quantities(s)},
+          {"load_N", {{"min", *lo}, {"max", *hi}}},
+          {"alpha", {{"min", alpha.min}, {"max", alpha.max}}},
+          {"tau", {{"min", tau.min}, {"max", tau.max}}}};
+}
+
+nlohmann::json set_details_json(const datasets::DataSet& s, const std::string& file) {
+  nlohmann::json j = set_summary_json(s);
+  j["file"] = file;
+  j["E1_Pa"] = s.E1_Pa;
+  j["nu1"] = s.nu1;
+  j["E2_Pa"] = s.E2_Pa;
+  j["nu2"] = s.nu2;
+  j["Eprime_Pa"] = contact_of(s, 1.0).Eprime_Pa;
+  j["rho_m"] = s.rho_m;
+  j["sigma_m"] = s.sigma_m;
+  j["slope"] = s.slope;
+  j["c1_Pa"] = optional_number(s.c1_Pa);
+  j["c2"] = optional_number(s.c2);
+  j["H_mic_Pa"] = optional_number(s.H_mic_Pa);
+  j["mu"] = optional_number(s.mu);
+  j["digitized"] = s.digitized;
+  j["notes"] = s.notes;
+  const auto g = point_groups(s);
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    nlohmann::json p{{"load_N", s.load_N[i]}, {"a_H_m", g[i].a_H_m}, {"alpha", g[i].alpha}, {"tau", g[i].tau}};
+    if (s.has_contact_radius()) p["contact_radius_m"] = s.contact_radius_m[i];
+    if (!s.contact_radius_uncertainty_m.empty()) p["contact_radius_uncertainty_m"] = s.contact_radius_uncertainty_m[i];
+    if (s.has_compliance()) p["compliance_m"] = s.compliance_m[i];
+    if (!s.compliance_uncertainty_m.empty()) p["compliance_uncertainty_m"] = s.compliance_uncertainty_m[i];
+    points.push_back(std::move(p));
+  }
+  j["points"] = std::move(points);
+  return j;
+}
+
+std::string set_summary_line(const datasets::DataSet& s) {
+  const auto g = point_groups(s);
+  const Range alpha = range_of(g, [](const PointGroups& p) { return p.alpha; });
+  const Range tau = range_of(g, [](const PointGroups& p) { return p.tau; });
+  std::string q = s.has_contact_radius() ? "a_L" : "";
+  if (s.has_compliance()) q += q.empty() ? "kappa" : "+kappa";
+  return fmt::format("  {:<26} {:<9} {:>3} pts  {:<9} alpha {:>8.3g} .. {:<8.3g} tau {:>7.4g} .. {:<7.4g}\n"
+                     "    {}\n",
+                     s.name, s.synthetic ? "synthetic" : "measured", s.size(), q, alpha.min, alpha.max,
+                     tau.min, tau.max, s.source);
+}
+
+std::string set_details_text(const datasets::DataSet& s, const std::string& file) {
+  std::string out = fmt::format("{} ({})\n  {}\n  source:    {}\n  synthetic: {}\n  materials: {}\n",
+                                s.name, file, s.title, s.source, s.synthetic ? "true" : "false", s.materials);
+  out += fmt::format("  E1 {:.6g} Pa, nu1 {:.6g}; E2 {:.6g} Pa, nu2 {:.6g}; E' {:.6g} Pa\n", s.E1_Pa,
+                     s.nu1, s.E2_Pa, s.nu2, contact_of(s, 1.0).Eprime_Pa);
+  out += fmt::format("  rho {:.6g} m, sigma {:.6g} m, m {:.6g}", s.rho_m, s.sigma_m, s.slope);
+  if (s.c1_Pa) out += fmt::format(", c1 {:.6g} Pa, c2 {:.6g}", *s.c1_Pa, *s.c2);
+  if (s.H_mic_Pa) out += fmt::format(", H_mic {:.6g} Pa", *s.H_mic_Pa);
+  if (s.mu) out += fmt::format(", mu {:.6g}", *s.mu);
+  out += "\n";
+  if (!s.digitized.empty()) out += "  digitized: " + s.digitized + "\n";
+  if (!s.notes.empty()) out += "  notes:     " + s.notes + "\n";
+  out += fmt::format("  {:>12} {:>12} {:>10} {:>10} {:>12} {:>12} {:>12} {:>12}\n", "load [N]", "a_H [m]",
+                     "alpha", "tau", "a_L [m]", "u(a_L) [m]", "kappa [m]", "u(kappa) [m]");
+  const auto g = point_groups(s);
+  auto cell = [](const std::vector<double>& v, std::size_t i) {
+    return v.empty() ? fmt::format("{:>12}", "-") : fmt::format("{:>12.6g}", v[i]);
+  };
+  for (std::size_t i = 0; i < s.size(); ++i)
+    out += fmt::format("  {:>12.6g} {:>12.6g} {:>10.4g} {:>10.4g} {} {} {} {}\n", s.load_N[i], g[i].a_H_m,
+                       g[i].alpha, g[i].tau, cell(s.contact_radius_m, i),
+                       cell(s.contact_radius_uncertainty_m, i), cell(s.compliance_m, i),
+                       cell(s.compliance_uncertainty_m, i));
+  return out;
+}
+
+}  // namespace roughsphere::cli
