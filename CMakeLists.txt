@@ -31,9 +31,11 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
 
 add_subdirectory(units)
 add_subdirectory(model)
+add_subdirectory(fitting)
 add_subdirectory(cli)
 
 if(ROUGHSPHERE_BUILD_TESTS)

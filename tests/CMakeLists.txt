@@ -23,3 +23,8 @@ roughsphere_add_test(test_model_foundation
   LIBS roughsphere::model)
 roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli roughsphere)
+
+# --- fitting (issue 5) ---
+roughsphere_add_test(test_fitting
+  SOURCES fitting/test_fit_exact.cpp fitting/test_fit_degenerate.cpp
+  LIBS roughsphere::fitting)

@@ -48,6 +48,25 @@ T a_L_ratio_eq18(const T& p0_ratio, const C* c, double branch_point) {
                                     : a_L_ratio_eq18_upper(p0_ratio, c);
 }
 
+/// The upper-branch intercept that makes Eq. 18 continuous at the branch point p_b:
+/// c[0] / sqrt(p_b) = c[1] - c[2] p_b  =>  c[1] = c[0] / sqrt(p_b) + c[2] p_b.
+/// (The paper's coefficients do not meet: at p_b = 0.47, 1.605/sqrt(0.47) - (3.51 - 2.51 * 0.47)
+/// is about +0.011, so continuity is a constraint that removes one free coefficient.)
+template <class C>
+C eq18_continuous_intercept(const C* c, double branch_point) {
+  using std::sqrt;
+  return c[0] / sqrt(C(branch_point)) + c[2] * C(branch_point);
+}
+
+/// Eq. 18 constrained to be continuous at the branch point: c[1] is ignored and replaced by
+/// eq18_continuous_intercept(c, branch_point); branches chosen as in a_L_ratio_eq18.
+template <class T, class C>
+T a_L_ratio_eq18_continuous(const T& p0_ratio, const C* c, double branch_point) {
+  if (p0_ratio < T(branch_point)) return a_L_ratio_eq18_lower(p0_ratio, c);
+  const C upper[3] = {c[0], eq18_continuous_intercept(c, branch_point), c[2]};
+  return a_L_ratio_eq18_upper(p0_ratio, upper);
+}
+
 /// Alternative radius correlation, corrected form (equations.md sec. 4):
 /// a_L' = c[0] sqrt(alpha + c[1] tau^c[2]) / tau^c[3];  paper c = {1.80, 0.31, 0.056, 0.028}.
 template <class T, class C>

@@ -1,0 +1,44 @@
+#pragma once
+// The input of a fit: an in-memory table of points in the paper's dimensionless groups. Each
+// point has whichever quantities its source knows: the full-model sweep gives P0', a_L' and the
+// edge deformation; Eq. 19's quadrature gives P0' and w_b'(1); measurement sets give a_L' and/or
+// kappa' only. The table knows nothing of files (the CLI reads CSV, later HDF5, into it).
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace roughsphere::fitting {
+
+/// One observation. Missing quantities are std::nullopt (not NaN: a NaN is an error).
+struct FitPoint {
+  std::optional<double> alpha;               ///< roughness parameter, Eq. 4 (dimensionless)
+  std::optional<double> tau;                 ///< rho / a_H, Eq. 16 (dimensionless)
+  std::optional<double> P0_ratio;            ///< P0' = P0 / P0_H (dimensionless)
+  std::optional<double> a_L_ratio;           ///< a_L' = a_L / a_H (dimensionless)
+  /// w_b'(1) = pi E' w_b(a_L) / (4 P0 a_L), the edge deformation that Eq. 20 writes as 1/D
+  /// (dimensionless)
+  std::optional<double> omega_b_edge_ratio;
+  std::optional<double> kappa_ratio;         ///< kappa' = kappa / kappa_H, Eq. 24 (dimensionless)
+  /// Relative standard uncertainty of this point's observed quantities (a fraction, e.g. 0.03
+  /// for 3 %; dimensionless). When given, it must be given for every point of the fit.
+  std::optional<double> rel_uncertainty;
+  std::string set;  ///< the data set the point came from (may be empty)
+};
+
+/// A table of points and where it came from (recorded in the coefficients file).
+struct FitTable {
+  std::vector<FitPoint> points;
+  std::string source;             ///< file or generator that produced the points
+  std::vector<std::string> sets;  ///< the sets selected from it (empty: all)
+};
+
+/// The four observable quantities a residual can compare.
+enum class Quantity { P0_ratio, a_L_ratio, omega_b_edge_ratio, kappa_ratio };
+
+/// The name as in the point struct and in the CSV header ("P0_ratio", ...).
+const char* to_string(Quantity q) noexcept;
+
+/// The observed value of `q` at `point`, if it has one.
+const std::optional<double>& observed(const FitPoint& point, Quantity q) noexcept;
+
+}  // namespace roughsphere::fitting

@@ -1,0 +1,155 @@
+#include "least_squares.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "correlation_residual.hpp"
+
+namespace roughsphere::fitting::detail {
+
+BlockValues block_values(const CorrelationCoefficients& c) {
+  BlockValues v;
+  v[block_eq17].assign(std::begin(c.eq17), std::end(c.eq17));
+  v[block_eq18].assign(std::begin(c.eq18), std::end(c.eq18));
+  v[block_eq20].assign(std::begin(c.eq20), std::end(c.eq20));
+  v[block_alt].assign(std::begin(c.alt), std::end(c.alt));
+  return v;
+}
+
+void store_blocks(const BlockValues& v, const BlockSet& which, CorrelationCoefficients& c) {
+  if (which[block_eq17]) std::copy(v[block_eq17].begin(), v[block_eq17].end(), c.eq17);
+  if (which[block_eq18]) std::copy(v[block_eq18].begin(), v[block_eq18].end(), c.eq18);
+  if (which[block_eq20]) std::copy(v[block_eq20].begin(), v[block_eq20].end(), c.eq20);
+  if (which[block_alt]) std::copy(v[block_alt].begin(), v[block_alt].end(), c.alt);
+}
+
+std::vector<FreeCoefficient> free_coefficients(const BlockSet& free_blocks,
+                                               const PredictionModel& model) {
+  std::vector<FreeCoefficient> out;
+  for (int b = 0; b < block_count; ++b) {
+    if (!free_blocks[b]) continue;
+    for (int i = 0; i < block_sizes[b]; ++i) {
+      if (b == block_eq18 && model.eq18_continuous && i == 1) continue;
+      out.push_back({b, i});
+    }
+  }
+  return out;
+}
+
+namespace {
+
+using CostFunction = ceres::AutoDiffCostFunction<CorrelationResidual, 1, 2, 3, 3, 4>;
+
+ceres::LossFunction* make_loss(const LossSpec& loss) {
+  switch (loss.kind) {
+    case LossKind::huber: return new ceres::HuberLoss(loss.scale);
+    case LossKind::cauchy: return new ceres::CauchyLoss(loss.scale);
+    case LossKind::none: break;
+  }
+  return nullptr;
+}
+
+void set_continuous_intercept(BlockValues& v, const PredictionModel& model) {
+  if (model.radius == RadiusModel::eq18 && model.eq18_continuous)
+    v[block_eq18][1] = correlation::eq18_continuous_intercept(v[block_eq18].data(),
+                                                              model.branch_point);
+}
+
+}  // namespace
+
+LeastSquaresSolution solve_least_squares(const std::vector<ResidualTerm>& terms,
+                                         const PredictionModel& model, const BlockSet& free_blocks,
+                                         const BlockValues& start, const LossSpec& loss,
+                                         int max_iterations) {
+  LeastSquaresSolution out;
+  out.values = start;
+  set_continuous_intercept(out.values, model);
+  std::array<double*, block_count> p;
+  for (int b = 0; b < block_count; ++b) p[b] = out.values[b].data();
+
+  ceres::Problem problem;  // owns the cost functions and the (one, shared) loss function
+  ceres::LossFunction* loss_function = make_loss(loss);
+  for (const ResidualTerm& t : terms)
+    problem.AddResidualBlock(new CostFunction(new CorrelationResidual(t, model)), loss_function,
+                             p[0], p[1], p[2], p[3]);
+  for (int b = 0; b < block_count; ++b)
+    if (!free_blocks[b]) problem.SetParameterBlockConstant(p[b]);
+  // Continuity of Eq. 18 eliminates c[1]: hold it in the parameter block, the functor derives it.
+  if (free_blocks[block_eq18] && model.eq18_continuous)
+    problem.SetManifold(p[block_eq18], new ceres::SubsetManifold(3, {1}));
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = max_iterations;
+  options.function_tolerance = 1e-15;
+  options.gradient_tolerance = 1e-16;
+  options.parameter_tolerance = 1e-14;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  set_continuous_intercept(out.values, model);
+
+  out.termination = ceres::TerminationTypeToString(summary.termination_type);
+  out.message = summary.message;
+  out.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  out.initial_cost = summary.initial_cost;
+  out.final_cost = summary.final_cost;
+  out.usable = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
+
+  // Covariance of the free coefficients. Dense SVD so that a rank-deficient Jacobian is reported
+  // (Compute returns false) rather than producing numbers.
+  ceres::Covariance::Options copts;
+  copts.algorithm_type = ceres::DENSE_SVD;
+  copts.num_threads = 1;
+  copts.apply_loss_function = true;
+  ceres::Covariance covariance(copts);
+  std::vector<int> free;
+  for (int b = 0; b < block_count; ++b)
+    if (free_blocks[b]) free.push_back(b);
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (size_t i = 0; i < free.size(); ++i)
+    for (size_t j = i; j < free.size(); ++j) pairs.emplace_back(p[free[i]], p[free[j]]);
+  if (!covariance.Compute(pairs, &problem)) {
+    out.covariance_message =
+        "ceres::Covariance failed: the Jacobian is rank-deficient (some coefficients are not "
+        "determined by these points)";
+    return out;
+  }
+  const std::vector<FreeCoefficient> coefs = free_coefficients(free_blocks, model);
+  const size_t n = coefs.size();
+  out.covariance.assign(n, std::vector<double>(n, 0.0));
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      const int bi = coefs[i].block, bj = coefs[j].block;
+      std::array<double, 16> block{};  // the largest block is 4 x 4
+      covariance.GetCovarianceBlock(p[bi], p[bj], block.data());
+      out.covariance[i][j] = block[static_cast<size_t>(coefs[i].index * block_sizes[bj] + coefs[j].index)];
+    }
+  }
+  return out;
+}
+
+std::vector<double> predictions(const std::vector<ResidualTerm>& terms, const PredictionModel& model,
+                                const BlockValues& values) {
+  BlockValues v = values;
+  set_continuous_intercept(v, model);
+  std::vector<double> out;
+  out.reserve(terms.size());
+  for (const ResidualTerm& t : terms)
+    out.push_back(CorrelationResidual(t, model)
+                      .predict(v[0].data(), v[1].data(), v[2].data(), v[3].data()));
+  return out;
+}
+
+std::vector<double> weighted_residuals(const std::vector<ResidualTerm>& terms,
+                                       const PredictionModel& model, const BlockValues& values) {
+  std::vector<double> pred = predictions(terms, model, values);
+  for (size_t i = 0; i < terms.size(); ++i)
+    pred[i] = (pred[i] / terms[i].observed - 1.0) * terms[i].weight;
+  return pred;
+}
+
+}  // namespace roughsphere::fitting::detail
