@@ -26,5 +26,5 @@ add_dependencies(test_cli roughsphere)
 
 # --- fitting (issue 5) ---
 roughsphere_add_test(test_fitting
-  SOURCES fitting/test_fit_exact.cpp fitting/test_fit_degenerate.cpp
+  SOURCES fitting/test_fit_exact.cpp fitting/test_fit_degenerate.cpp fitting/test_fit_monte_carlo.cpp
   LIBS roughsphere::fitting)
