@@ -3,11 +3,40 @@ add_library(roughsphere_cli_lib STATIC
   contact_options.cpp
   solution_summary.cpp
   solve_command.cpp
+  coefficients_file.cpp
+  fit_points_csv.cpp
+  fit_points_source.cpp
+  fit_report_output.cpp
+  fit_command.cpp
 )
-target_include_directories(roughsphere_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(roughsphere_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(roughsphere_cli_lib
-  PUBLIC roughsphere::model roughsphere::units CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
+  PUBLIC roughsphere::model roughsphere::units roughsphere::fitting CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE roughsphere_warnings)
 
 add_executable(roughsphere main.cpp)
 target_link_libraries(roughsphere PRIVATE roughsphere_cli_lib roughsphere_warnings)
+
+# The git commit recorded in coefficients files (roughsphere/build_info.hpp), taken at configure
+# time; "unknown" outside a git checkout. Re-configure when HEAD moves so it follows commits.
+find_package(Git QUIET)
+set(ROUGHSPHERE_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE _rs_commit OUTPUT_STRIP_TRAILING_WHITESPACE
+    RESULT_VARIABLE _rs_rc ERROR_QUIET)
+  if(_rs_rc EQUAL 0 AND _rs_commit)
+    set(ROUGHSPHERE_GIT_COMMIT "${_rs_commit}")
+    execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      OUTPUT_VARIABLE _rs_git_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    foreach(_rs_file HEAD logs/HEAD)
+      if(EXISTS "${_rs_git_dir}/${_rs_file}")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_rs_git_dir}/${_rs_file}")
+      endif()
+    endforeach()
+  endif()
+endif()
+configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/roughsphere/build_info.hpp @ONLY)

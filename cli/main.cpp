@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "exit_codes.hpp"
+#include "fit_command.hpp"
 #include "option_error.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 #include "solve_command.hpp"
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"roughsphere: a smooth elastic sphere on a rough flat (Bahrami, Yovanovich & Culham 2005)"};
   app.require_subcommand(1);
   SolveCommand solve(app);
+  FitCommand fit(app);
 
   // CLI11 reports an unknown first word only as "a subcommand is required": name it instead.
   auto is_subcommand = [&app](const std::string& word) {
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
 
   try {
     if (solve.selected()) return solve.run();
+    if (fit.selected()) return fit.run();
   } catch (const OptionError& e) {
     std::cerr << "roughsphere: " << e.what() << '\n';
     return exit_bad_input;

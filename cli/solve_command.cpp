@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "coefficients_file.hpp"
 #include "exit_codes.hpp"
 #include "option_error.hpp"
 #include "roughsphere/model/compact.hpp"
@@ -19,6 +20,9 @@ SolveCommand::SolveCommand(CLI::App& app) {
                        "compact model's contact radius: eq18 (Eq. 18) | alt (alternative)")
       ->check(CLI::IsMember({"eq18", "alt"}))
       ->capture_default_str();
+  command_->add_option("--coefficients", coefficients_file_,
+                       "compact model: correlation coefficients from this file (roughsphere fit "
+                       "--out) instead of the paper's");
   command_->add_flag("--json", json_, "print one JSON object (the CLI contract)");
 }
 
@@ -26,12 +30,18 @@ int SolveCommand::run() const {
   const ContactParameters contact = contact_.build();
   SolutionSummary summary;
   if (model_ == "hertz") {
+    if (coefficients_file_)
+      throw OptionError("--coefficients", "applies to --model compact only (Hertz has none)");
     summary = summarize_hertz(contact);
   } else {
     CompactOptions options;
     options.radius_correlation =
         radius_correlation_ == "alt" ? RadiusCorrelation::alt : RadiusCorrelation::eq18;
+    if (coefficients_file_)
+      options.coefficients = read_coefficients_file(*coefficients_file_).coefficients;
     summary = summarize_compact(contact, compact_model(contact, options));
+    summary.diagnostics["coefficients_source"] =
+        coefficients_file_ ? nlohmann::json(*coefficients_file_) : nlohmann::json("paper");
   }
   if (json_)
     std::cout << to_json(summary).dump(2) << '\n';

@@ -1,6 +1,7 @@
 #pragma once
 // `roughsphere solve --model hertz|compact ...`: one contact, one model.
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "contact_options.hpp"
@@ -18,6 +19,7 @@ class SolveCommand {
   ContactOptions contact_;
   std::string model_ = "compact";
   std::string radius_correlation_ = "eq18";
+  std::optional<std::string> coefficients_file_;  ///< from `roughsphere fit --out`
   bool json_ = false;
 };
 

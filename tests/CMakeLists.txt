@@ -28,3 +28,7 @@ add_dependencies(test_cli roughsphere)
 roughsphere_add_test(test_fitting
   SOURCES fitting/test_fit_exact.cpp fitting/test_fit_degenerate.cpp fitting/test_fit_monte_carlo.cpp
   LIBS roughsphere::fitting)
+roughsphere_add_test(test_fitting_cli
+  SOURCES fitting/test_fit_files.cpp fitting/test_fit_cli.cpp cli/run_cli.cpp
+  LIBS roughsphere_cli_lib roughsphere::fitting nlohmann_json::nlohmann_json)
+add_dependencies(test_fitting_cli roughsphere)

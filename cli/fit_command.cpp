@@ -1,0 +1,131 @@
+#include "fit_command.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "coefficients_file.hpp"
+#include "exit_codes.hpp"
+#include "fit_points_source.hpp"
+#include "fit_report_output.hpp"
+#include "option_error.hpp"
+#include "roughsphere/build_info.hpp"
+#include "roughsphere/fitting/fit.hpp"
+#include "roughsphere/model/invalid_input.hpp"
+
+namespace roughsphere::cli {
+namespace {
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+/// Model errors name model parameters; say which option they came from.
+std::string option_of(const std::string& parameter) {
+  if (parameter == "loss_scale") return "--loss-scale";
+  if (parameter == "eq18_branch_point") return "--branch-point";
+  if (parameter.rfind("quadrature", 0) == 0) return "--quadrature-points";
+  return "--data";
+}
+
+}  // namespace
+
+FitCommand::FitCommand(CLI::App& app) {
+  command_ = app.add_subcommand("fit", "refit the compact model's correlations (Ceres), with "
+                                       "standard errors, and write a coefficients file");
+  command_->add_option("--correlation", correlation_, "eq17 | eq18 | eq20 | alt | all")
+      ->required()
+      ->check(CLI::IsMember({"eq17", "eq18", "eq20", "alt", "all"}));
+  command_->add_option("--data", data_,
+                       "table of points (CSV: set, alpha, tau, P0_ratio, a_L_ratio, "
+                       "omega_b_edge_ratio, kappa_ratio, rel_uncertainty); not needed for eq20, "
+                       "which then fits against Eq. 19's quadrature");
+  command_->add_option("--set", sets_, "use only rows of this set (repeatable)");
+  command_->add_option("--out", out_, "coefficients file to write (JSON)")->required();
+  command_->add_option("--loss", loss_, "robust loss: none | huber | cauchy")
+      ->check(CLI::IsMember({"none", "huber", "cauchy"}))
+      ->capture_default_str();
+  command_->add_option("--loss-scale", loss_scale_,
+                       "robust loss scale in residual units (default: k * 1.4826 * MAD of the "
+                       "least-squares residuals, k = 1.345 Huber, 2.385 Cauchy)");
+  command_->add_option("--coefficients", start_file_,
+                       "start from, and hold the unfitted correlations at, this coefficients file "
+                       "(default: the paper's)");
+  command_->add_flag("--continuous", continuous_,
+                     "Eq. 18: make the branches meet at the branch point (c[1] derived)");
+  command_->add_option("--branch-point", branch_point_, "Eq. 18's branch point in P0' (default 0.47)");
+  command_->add_option("--quadrature-points", quadrature_points_,
+                       "number of P0' values of Eq. 19's quadrature sweep (eq20 without data)")
+      ->capture_default_str();
+  command_->add_flag("--force", force_, "replace --out if it exists");
+  command_->add_flag("--json", json_, "print the fit report as one JSON object");
+}
+
+int FitCommand::run() const {
+  const fitting::CorrelationKind kind = fitting::parse_correlation_kind(correlation_);
+  if (!data_ && kind != fitting::CorrelationKind::eq20)
+    throw OptionError("--data", "required for --correlation " + correlation_ +
+                                    " (only eq20 can fit without data, against Eq. 19's quadrature)");
+  if (!data_ && !sets_.empty()) throw OptionError("--set", "needs --data");
+  // Fail before fitting, not after, when the output would be refused (checked again on write).
+  if (!force_ && std::filesystem::exists(out_))
+    throw OptionError("--out", "'" + out_ + "' exists; not overwritten (use --force to replace it)");
+
+  fitting::FitOptions options;
+  options.correlation = kind;
+  options.loss = fitting::parse_loss_kind(loss_);
+  options.loss_scale = loss_scale_;
+  options.eq18_continuous = continuous_;
+  options.quadrature.points = quadrature_points_;
+  if (start_file_) options.start = read_coefficients_file(*start_file_).coefficients;
+  if (branch_point_) options.start.eq18_branch_point = *branch_point_;
+
+  fitting::FitTable table;
+  if (data_) table = load_fit_points(*data_, sets_);
+  fitting::FitReport report;
+  try {
+    report = fitting::fit_correlations(table, options);
+  } catch (const InvalidInput& e) {
+    throw OptionError(option_of(e.parameter()), e.what());
+  }
+
+  CoefficientsFile file = coefficients_file_for(report);
+  file.provenance["correlation"] = correlation_;
+  file.provenance["data"] = data_ ? nlohmann::json(*data_) : nlohmann::json("Eq. 19 quadrature");
+  file.provenance["sets"] = sets_;
+  // Rows used: the table's (after --set), or the quadrature sweep's.
+  file.provenance["points"] =
+      data_ ? static_cast<int>(table.points.size())
+            : (report.fits.empty() ? 0 : report.fits.front().point_count);
+  file.provenance["loss"] = loss_;
+  file.provenance["start"] = start_file_ ? nlohmann::json(*start_file_) : nlohmann::json("paper");
+  file.provenance["git_commit"] = build_info::git_commit;
+  file.provenance["roughsphere_version"] = build_info::version;
+  file.provenance["created_utc"] = utc_now();
+
+  const bool usable = report.usable();
+  if (usable) write_file_atomically(out_, to_json(file).dump(2) + "\n", force_);
+
+  if (json_) {
+    nlohmann::json j = to_json(report);
+    j["command"] = "fit";
+    j["provenance"] = file.provenance;
+    j["out"] = out_;
+    j["written"] = usable;
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << to_table(report);
+    std::cout << (usable ? "coefficients written to " + out_
+                         : "not every fit converged with a covariance: " + out_ + " not written")
+              << '\n';
+  }
+  return usable ? exit_ok : exit_model_failed;
+}
+
+}  // namespace roughsphere::cli

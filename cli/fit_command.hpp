@@ -1,0 +1,37 @@
+#pragma once
+// `roughsphere fit --correlation eq17|eq18|eq20|alt|all --data FILE [--set NAME]... --out FILE
+//  [--loss huber|cauchy] [--force] [--json]`: refits correlations, prints a fit report and writes
+// a coefficients file for `solve --coefficients`.
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace roughsphere::cli {
+
+class FitCommand {
+ public:
+  explicit FitCommand(CLI::App& app);
+  bool selected() const { return command_->parsed(); }
+  /// exit_ok when every fit converged with a covariance (the file is then written);
+  /// exit_model_failed otherwise (report printed, no file); OptionError / InvalidInput on bad
+  /// input (exit_bad_input in main).
+  int run() const;
+
+ private:
+  CLI::App* command_;
+  std::string correlation_;
+  std::optional<std::string> data_;
+  std::vector<std::string> sets_;
+  std::string out_;
+  std::string loss_ = "none";
+  std::optional<double> loss_scale_;
+  std::optional<std::string> start_file_;
+  bool continuous_ = false;
+  std::optional<double> branch_point_;
+  int quadrature_points_ = 100;
+  bool force_ = false;
+  bool json_ = false;
+};
+
+}  // namespace roughsphere::cli

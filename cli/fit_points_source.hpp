@@ -1,0 +1,16 @@
+#pragma once
+// Where the fit command's points come from. Today: CSV (fit_points_csv.hpp). The HDF5 data-set
+// store plugs in here (by extension) once the datasets library is merged.
+#include <string>
+#include <vector>
+
+#include "roughsphere/fitting/fit_points.hpp"
+
+namespace roughsphere::cli {
+
+/// Loads the points of `path`, keeping only rows of the named sets when `sets` is not empty.
+/// Throws OptionError("--data" or "--set", ...) on an unreadable file, an unknown format, or a
+/// set that is not in the file.
+fitting::FitTable load_fit_points(const std::string& path, const std::vector<std::string>& sets);
+
+}  // namespace roughsphere::cli

@@ -1,0 +1,171 @@
+#include "fit_report_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace roughsphere::cli {
+namespace {
+
+using namespace fitting;
+
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json side(double rms, double max_abs, int worst, const std::optional<double>& r2) {
+  return {{"rms_rel", rms}, {"max_rel", max_abs}, {"worst_point", worst},
+          {"r_squared", optional_number(r2)}};
+}
+
+std::string fmt_optional(const std::optional<double>& v, const char* spec = "{:.4g}") {
+  return v ? fmt::format(fmt::runtime(spec), *v) : std::string("n/a");
+}
+
+}  // namespace
+
+nlohmann::json to_json(const FitResult& r) {
+  nlohmann::json j;
+  j["correlation"] = to_string(r.correlation);
+  j["description"] = r.description;
+  j["data_source"] = r.data_source;
+  j["status"] = std::string(to_string(r.report.status));
+  j["message"] = r.report.message;
+  j["termination"] = r.termination;
+  j["iterations"] = r.iterations;
+  j["points"] = r.point_count;
+  j["residuals"] = r.residual_count;
+  j["parameters"] = r.parameter_count;
+  j["weighted"] = r.weighted;
+  j["initial_cost"] = r.initial_cost;
+  j["final_cost"] = r.final_cost;
+  j["reduced_chi_square"] = r.reduced_chi_square;
+  j["covariance_available"] = r.covariance_available;
+  if (!r.covariance_message.empty()) j["covariance_message"] = r.covariance_message;
+  nlohmann::json coefs = nlohmann::json::array();
+  std::vector<std::string> fitted;
+  for (const CoefficientEstimate& c : r.coefficients) {
+    coefs.push_back({{"name", c.name}, {"meaning", c.meaning}, {"role", to_string(c.role)},
+                     {"paper", c.paper}, {"start", c.start}, {"value", c.value},
+                     {"standard_error", optional_number(c.standard_error)}});
+    if (c.role == CoefficientRole::fitted) fitted.push_back(c.name);
+  }
+  j["coefficients"] = coefs;
+  j["correlation_matrix"] = {{"names", fitted}, {"matrix", r.correlation_matrix}};
+  nlohmann::json q = nlohmann::json::array();
+  for (const QuantityStatistics& s : r.quantities)
+    q.push_back({{"quantity", to_string(s.quantity)},
+                 {"points", s.points},
+                 {"before", side(s.rms_rel_before, s.max_rel_before, s.worst_point_before,
+                                 s.r_squared_before)},
+                 {"after", side(s.rms_rel_after, s.max_rel_after, s.worst_point_after,
+                                s.r_squared_after)}});
+  j["quantities"] = q;
+  if (r.robust) {
+    const RobustEffect& e = *r.robust;
+    nlohmann::json shift = nlohmann::json::array(), se = nlohmann::json::array();
+    for (const auto& v : e.shift_in_standard_errors) shift.push_back(optional_number(v));
+    for (const auto& v : e.least_squares_standard_error) se.push_back(optional_number(v));
+    j["robust"] = {{"loss", to_string(e.loss)},
+                   {"scale", e.scale},
+                   {"scale_from_mad", e.scale_from_mad},
+                   {"outliers", e.outliers},
+                   {"least_squares", e.least_squares},
+                   {"least_squares_standard_error", se},
+                   {"shift_in_standard_errors", shift}};
+  } else {
+    j["robust"] = nullptr;
+  }
+  return j;
+}
+
+nlohmann::json to_json(const FitReport& r) {
+  nlohmann::json j;
+  j["usable"] = r.usable();
+  j["standard_errors_note"] = standard_errors_note;
+  j["eq18_continuous"] = r.eq18_continuous;
+  nlohmann::json fits = nlohmann::json::array();
+  for (const FitResult& f : r.fits) fits.push_back(to_json(f));
+  j["fits"] = fits;
+  j["coefficients"] = to_json(coefficients_file_for(r))["coefficients"];
+  return j;
+}
+
+CoefficientsFile coefficients_file_for(const FitReport& r) {
+  CoefficientsFile f;
+  f.coefficients = r.coefficients;
+  nlohmann::json fitted = nlohmann::json::array();
+  for (const FitResult& fit : r.fits)
+    for (const CoefficientEstimate& c : fit.coefficients) {
+      if (c.role == CoefficientRole::held) continue;
+      fitted.push_back(c.name);
+      f.standard_errors[c.name] = optional_number(c.standard_error);
+    }
+  f.provenance["fitted"] = fitted;
+  f.provenance["eq18_continuous"] = r.eq18_continuous;
+  f.provenance["standard_errors_note"] = standard_errors_note;
+  return f;
+}
+
+std::string to_table(const FitReport& rep) {
+  std::string out;
+  for (const FitResult& r : rep.fits) {
+    out += fmt::format("{}\n", r.description);
+    out += fmt::format("  data: {}\n", r.data_source);
+    out += fmt::format("  {} points, m = {} residuals ({}), n = {} coefficients\n", r.point_count,
+                       r.residual_count,
+                       r.weighted ? "relative differences / per-point uncertainty"
+                                  : "relative differences, unweighted",
+                       r.parameter_count);
+    out += fmt::format("  status {}; Ceres {} after {} iterations; cost {:.4g} -> {:.4g}\n",
+                       to_string(r.report.status), r.termination, r.iterations, r.initial_cost,
+                       r.final_cost);
+    if (!r.report.message.empty()) out += fmt::format("  {}\n", r.report.message);
+    out += fmt::format("  reduced chi-square 2*final_cost/(m-n) = {:.4g}\n", r.reduced_chi_square);
+    out += fmt::format("  {:<8} {:<8} {:>10} {:>14} {:>11}  {}\n", "coef", "role", "paper",
+                       "fitted", "std. error", "meaning");
+    for (const CoefficientEstimate& c : r.coefficients)
+      out += fmt::format("  {:<8} {:<8} {:>10.6g} {:>14.8g} {:>11}  {}\n", c.name,
+                         to_string(c.role), c.paper, c.value, fmt_optional(c.standard_error, "{:.3g}"),
+                         c.meaning);
+    if (!r.covariance_available) out += fmt::format("  covariance: {}\n", r.covariance_message);
+    if (r.correlation_matrix.size() > 1) {
+      out += "  correlation matrix:\n";
+      for (const auto& row : r.correlation_matrix) {
+        out += "   ";
+        for (double v : row) out += fmt::format(" {:7.4f}", v);
+        out += "\n";
+      }
+    }
+    out += fmt::format("  {:<19} {:>6} {:>21} {:>21} {:>19}\n", "quantity", "points",
+                       "RMS rel before/after", "max rel before/after", "R^2 before/after");
+    for (const QuantityStatistics& q : r.quantities)
+      out += fmt::format("  {:<19} {:>6} {:>9.3f}% {:>9.3f}% {:>9.3f}% {:>9.3f}% {:>9} {:>9}\n",
+                         to_string(q.quantity), q.points, 100 * q.rms_rel_before,
+                         100 * q.rms_rel_after, 100 * q.max_rel_before, 100 * q.max_rel_after,
+                         fmt_optional(q.r_squared_before, "{:.5f}"),
+                         fmt_optional(q.r_squared_after, "{:.5f}"));
+    if (r.robust) {
+      const RobustEffect& e = *r.robust;
+      out += fmt::format("  robust loss {} with scale {:.4g} ({}); {} residual(s) beyond it\n",
+                         to_string(e.loss), e.scale,
+                         e.scale_from_mad ? "k * 1.4826 * MAD of the least-squares residuals"
+                                          : "given",
+                         e.outliers);
+      size_t k = 0;
+      for (const CoefficientEstimate& c : r.coefficients) {
+        if (c.role != CoefficientRole::fitted || k >= e.least_squares.size()) continue;
+        out += fmt::format("    {:<8} least squares {:>14.8g} -> robust {:>14.8g} (shift {} "
+                           "least-squares std. errors)\n",
+                           c.name, e.least_squares[k], c.value,
+                           fmt_optional(e.shift_in_standard_errors[k], "{:+.3g}"));
+        ++k;
+      }
+    }
+    out += "\n";
+  }
+  out += fmt::format("({})\n", standard_errors_note);
+  return out;
+}
+
+}  // namespace roughsphere::cli

@@ -1,0 +1,26 @@
+#pragma once
+// What `roughsphere fit` prints: the fit report as JSON (the contract) or as a readable table.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "coefficients_file.hpp"
+#include "roughsphere/fitting/fit_result.hpp"
+
+namespace roughsphere::cli {
+
+/// How standard errors are obtained; printed with every report.
+inline constexpr const char* standard_errors_note =
+    "standard errors: sqrt of the diagonal of ceres::Covariance (J^T J)^-1, scaled by the reduced "
+    "chi-square 2*final_cost/(m-n)";
+
+nlohmann::json to_json(const fitting::FitResult& r);
+nlohmann::json to_json(const fitting::FitReport& r);
+
+/// The coefficients file for a report: coefficients, standard errors of fitted and derived
+/// ones, and `provenance` (the caller adds data, sets, commit).
+CoefficientsFile coefficients_file_for(const fitting::FitReport& r);
+
+/// A human-readable table of every fit in the report.
+std::string to_table(const fitting::FitReport& r);
+
+}  // namespace roughsphere::cli
