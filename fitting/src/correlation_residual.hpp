@@ -24,7 +24,7 @@ class CorrelationResidual {
       case Quantity::omega_b_edge_ratio:  // Eq. 20: w_b'(1) = 1 / D
         return T(1.0) / correlation::edge_denominator_eq20(p0, c20);
       case Quantity::kappa_ratio: {
-        const T a_L = term_.a_L_known ? T(*term_.a_L_known) : radius(p0, alpha, tau, c18, calt);
+        const T a_L = radius(p0, alpha, tau, c18, calt);
         return correlation::kappa_ratio_eq24(p0, a_L, correlation::edge_denominator_eq20(p0, c20));
       }
     }

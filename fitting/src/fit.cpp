@@ -255,16 +255,20 @@ FitReport fit_correlations(const FitTable& table, const FitOptions& options) {
       break;
     }
     case CorrelationKind::all: {
-      // Joint fit of every block of the chain Eq. 17 -> 18 -> 20 that some residual constrains.
-      const BlockSet chain = {true, true, true, false};
+      // Joint fit of the blocks of the chain Eq. 17 -> 18 -> 20 that some residual constrains.
+      // Eq. 20 is an elastic result (Eq. 19 along the profile of Eq. 12): it is fitted to data
+      // only when they give the edge deformation itself (the full-model sweep); compliance
+      // alone determines it poorly, so otherwise it is held here and refitted afterwards
+      // against Eq. 19's quadrature, along gamma from the Eq. 18 just fitted.
+      const bool edge_in_data = has_quantity(table, Quantity::omega_b_edge_ratio);
+      const BlockSet chain = {true, true, edge_in_data, false};
       BlockSet free = blocks_used(build_terms(table, chain, model));
-      free[block_alt] = false;
       for (int b = 0; b < block_count; ++b) free[b] = free[b] && chain[b];
-      const bool edge_in_data = free[block_eq20];
       if (free[block_eq17] || free[block_eq18] || free[block_eq20])
         report.fits.push_back(fit_blocks(table, free, model, options, current,
                                          CorrelationKind::all,
-                                         "Eqs. 17, 18, 20 jointly, every residual the data give",
+                                         edge_in_data ? "Eqs. 17, 18, 20 jointly"
+                                                      : "Eqs. 17, 18 jointly (Eq. 20 held)",
                                          source));
       if (!edge_in_data) report.fits.push_back(quadrature_fit());
       if (has_quantity(table, Quantity::a_L_ratio)) {

@@ -76,7 +76,6 @@ std::vector<ResidualTerm> build_terms(const FitTable& table, const BlockSet& fre
         t.tau = *p.tau;
       }
       t.P0_known = p.P0_ratio;
-      t.a_L_known = p.a_L_ratio;
       // Dependencies: P0' through Eq. 17 unless observed; a_L' through the radius correlation
       // (which for Eq. 18 needs P0') unless observed; the edge through Eq. 20.
       BlockSet& d = t.depends_on;
@@ -90,7 +89,6 @@ std::vector<ResidualTerm> build_terms(const FitTable& table, const BlockSet& fre
           needs_groups = true;
           break;
         case Quantity::a_L_ratio:
-          t.a_L_known.reset();
           d[radius_block] = true;
           if (radius_block == block_alt) {
             needs_groups = true;
@@ -107,14 +105,14 @@ std::vector<ResidualTerm> build_terms(const FitTable& table, const BlockSet& fre
           }
           break;
         case Quantity::kappa_ratio:
+          // a_L' always from the radius correlation: a measured a_L' carries its own error,
+          // and putting it into the prediction of kappa' would correlate the two residuals.
           d[block_eq20] = true;
+          d[radius_block] = true;
+          if (radius_block == block_alt) needs_groups = true;
           if (p0_chain) {
             d[block_eq17] = true;
             needs_groups = true;
-          }
-          if (!t.a_L_known) {
-            d[radius_block] = true;
-            if (radius_block == block_alt) needs_groups = true;
           }
           break;
       }

@@ -31,7 +31,9 @@ struct ResidualTerm {
   double observed = 0.0;
   double weight = 1.0;       ///< 1 / relative uncertainty (1 when unweighted)
   double alpha = 0.0, tau = 0.0;  ///< meaningful only when the chain through Eq. 17/alt is used
-  std::optional<double> P0_known, a_L_known;  ///< observed intermediates (paper's procedure)
+  /// Observed P0' used as the input of Eqs. 18 and 20 (the paper's procedure on the full-model
+  /// sweep). A measured a_L' is never an input: kappa' takes a_L' from the radius correlation.
+  std::optional<double> P0_known;
   BlockSet depends_on{};     ///< coefficient blocks its prediction depends on
 };
 

@@ -3,6 +3,7 @@
 // (Bahrami, Yovanovich & Culham 2005, Eqs. 17, 18, 20 and the alternative correlation), or, for
 // the continuous Eq. 18, the paper's c[0], c[2] with c[1] from the continuity constraint.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "fit_test_support.hpp"
@@ -139,12 +140,18 @@ TEST_CASE("measurement-like sets (a_L' and kappa' only) are fitted through the c
     CHECK(rep.fits[0].quantities.size() == 2);  // a_L' and kappa' residuals
     CHECK(coefficient(rep.fits[0], "eq18[0]").role == CoefficientRole::held);
   }
-  SECTION("'all': Eqs. 17, 18, 20 jointly") {
-    const FitReport rep = fit_correlations(t, options_for(CorrelationKind::all, perturbed()));
-    const FitResult& r = rep.fits.at(0);
+  SECTION("'all': Eqs. 17 and 18 jointly with Eq. 20 held, then Eq. 20 against the quadrature") {
+    CorrelationCoefficients start = perturbed();
+    std::copy(paper.eq20, paper.eq20 + 3, start.eq20);  // held in the joint fit: the true one
+    const FitReport rep = fit_correlations(t, options_for(CorrelationKind::all, start));
+    REQUIRE(rep.fits.size() == 3);  // joint 17 + 18; Eq. 20 vs quadrature; alt
+    const FitResult& r = rep.fits[0];
     REQUIRE(r.report.usable());
-    // Judge it by its predictions: both observed quantities reproduced.
-    for (const QuantityStatistics& q : r.quantities) CHECK(q.max_rel_after < 1e-8);
+    CHECK(r.parameter_count == 5);
+    CHECK(coefficient(r, "eq20[0]").role == CoefficientRole::held);
+    check_exact(r, paper.eq17, "eq17", 2);
+    check_exact(r, paper.eq18, "eq18", 3);
+    CHECK(rep.fits[1].data_source.find("quadrature") != std::string::npos);
   }
 }
 

@@ -131,6 +131,22 @@ TEST_CASE("Monte Carlo: Eq. 20, 1 % noise on the edge deformation, weighted") {
   CHECK(mean(t.reduced_chi_square) == Approx(1.0).epsilon(0.07));
 }
 
+TEST_CASE("Monte Carlo: measurement-like sets, a_L' and kappa' only, through the chain") {
+  // No P0': Eqs. 17 and 18 are reached through a_L' = Eq. 18(Eq. 17(alpha, tau)) and kappa' =
+  // Eq. 24 of both (Eq. 20 held at its true value). 2 % noise on both quantities, weighted.
+  const CorrelationCoefficients truth;
+  SyntheticOptions g = test::paper_range_grid(12, 4);
+  g.P0_ratio = g.omega_b_edge_ratio = false;
+  g.rel_noise = 0.02;
+  g.record_uncertainty = true;
+  FitOptions o;
+  o.correlation = CorrelationKind::all;
+  const std::vector<std::string> names = {"eq17[0]", "eq17[1]", "eq18[0]", "eq18[1]", "eq18[2]"};
+  const Tally t = monte_carlo(truth, g, o, names, 4000);
+  check_tally("chain 17 -> 18 -> 24 (weighted)", t, names, {1.37, 0.075, 1.605, 3.51, 2.51});
+  CHECK(mean(t.reduced_chi_square) == Approx(1.0).epsilon(0.07));
+}
+
 TEST_CASE("robust loss: one gross outlier moves least squares, Huber and Cauchy much less") {
   CorrelationCoefficients truth;
   truth.eq17[0] = 1.2, truth.eq17[1] = 0.1;

@@ -13,13 +13,13 @@ namespace roughsphere::fitting {
 ///
 /// Residuals: for every point and every observed quantity that depends on a fitted coefficient,
 /// r = (predicted / observed - 1) / u, u the point's relative uncertainty (1 when none). The
-/// prediction uses the point's own observed P0' and a_L' where it has them (the paper's
-/// procedure on the full-model sweep) and the chain Eq. 17 -> Eq. 18 -> Eq. 20 -> Eq. 24 from
-/// (alpha, tau) where it does not (measurement sets).
+/// predictions of a_L' and w_b'(1) use the point's own observed P0' where it has one (the
+/// paper's procedure on the full-model sweep), and Eq. 17 from (alpha, tau) where it does not
+/// (measurement sets); kappa' always comes through the chain Eq. 17 (or observed P0') ->
+/// Eq. 18 (or alt) -> Eq. 20 -> Eq. 24, never from a measured a_L'.
 ///
 /// `CorrelationKind::eq20` with an empty table fits against Eq. 19's quadrature
-/// (options.quadrature); so does `all` when the table has neither edge deformation nor
-/// compliance.
+/// (options.quadrature); so does `all` when the table has no edge deformation.
 ///
 /// Throws InvalidInput (message names the point, quantity and value) on NaN or out-of-range
 /// values, too few residuals (m <= n), all points at one alpha or one tau (Eq. 17, alt), too few

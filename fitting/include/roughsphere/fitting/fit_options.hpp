@@ -7,9 +7,10 @@
 
 namespace roughsphere::fitting {
 
-/// Which correlation to refit. `all` refits Eqs. 17, 18 and 20 jointly on every residual the data
-/// provide (Eq. 20 against Eq. 19's quadrature when the data have no edge deformation and no
-/// compliance), then the alternative radius correlation separately when the data have a_L'.
+/// Which correlation to refit. `all` refits Eqs. 17, 18 (and 20 when the data give the edge
+/// deformation) jointly on every residual the data provide; without edge deformation in the
+/// data, Eq. 20 is held in that fit and then refitted against Eq. 19's quadrature along gamma from
+/// the fitted Eq. 18. Then the alternative radius correlation, separately, when the data have a_L'.
 enum class CorrelationKind { eq17, eq18, eq20, alt, all };
 
 /// Optional robust loss. The fit is first done with plain least squares; the robust refit
