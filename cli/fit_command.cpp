@@ -59,6 +59,8 @@ FitCommand::FitCommand(CLI::App& app) {
                        "(default: the paper's)");
   command_->add_flag("--continuous", continuous_,
                      "Eq. 18: make the branches meet at the branch point (c[1] derived)");
+  command_->add_flag("--eq20-hertz-limit", hertz_limit_,
+                     "Eq. 20: pin D(1) = 16/pi^2, the Hertz limit of Eq. 19 (c[1] derived)");
   command_->add_option("--branch-point", branch_point_, "Eq. 18's branch point in P0' (default 0.47)");
   command_->add_option("--quadrature-points", quadrature_points_,
                        "number of P0' values of Eq. 19's quadrature sweep (eq20 without data)")
@@ -82,6 +84,7 @@ int FitCommand::run() const {
   options.loss = fitting::parse_loss_kind(loss_);
   options.loss_scale = loss_scale_;
   options.eq18_continuous = continuous_;
+  options.eq20_hertz_limit = hertz_limit_;
   options.quadrature.points = quadrature_points_;
   if (start_file_) options.start = read_coefficients_file(*start_file_).coefficients;
   if (branch_point_) options.start.eq18_branch_point = *branch_point_;

@@ -28,6 +28,7 @@ class FitCommand {
   std::optional<double> loss_scale_;
   std::optional<std::string> start_file_;
   bool continuous_ = false;
+  bool hertz_limit_ = false;
   std::optional<double> branch_point_;
   int quadrature_points_ = 100;
   bool force_ = false;

@@ -84,6 +84,7 @@ nlohmann::json to_json(const FitReport& r) {
   j["usable"] = r.usable();
   j["standard_errors_note"] = standard_errors_note;
   j["eq18_continuous"] = r.eq18_continuous;
+  j["eq20_hertz_limit"] = r.eq20_hertz_limit;
   nlohmann::json fits = nlohmann::json::array();
   for (const FitResult& f : r.fits) fits.push_back(to_json(f));
   j["fits"] = fits;
@@ -103,6 +104,7 @@ CoefficientsFile coefficients_file_for(const FitReport& r) {
     }
   f.provenance["fitted"] = fitted;
   f.provenance["eq18_continuous"] = r.eq18_continuous;
+  f.provenance["eq20_hertz_limit"] = r.eq20_hertz_limit;
   f.provenance["standard_errors_note"] = standard_errors_note;
   return f;
 }

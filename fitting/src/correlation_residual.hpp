@@ -22,10 +22,10 @@ class CorrelationResidual {
       case Quantity::P0_ratio: return correlation::p0_ratio_eq17(alpha, tau, c17);
       case Quantity::a_L_ratio: return radius(p0, alpha, tau, c18, calt);
       case Quantity::omega_b_edge_ratio:  // Eq. 20: w_b'(1) = 1 / D
-        return T(1.0) / correlation::edge_denominator_eq20(p0, c20);
+        return T(1.0) / edge_denominator(p0, c20);
       case Quantity::kappa_ratio: {
         const T a_L = radius(p0, alpha, tau, c18, calt);
-        return correlation::kappa_ratio_eq24(p0, a_L, correlation::edge_denominator_eq20(p0, c20));
+        return correlation::kappa_ratio_eq24(p0, a_L, edge_denominator(p0, c20));
       }
     }
     return T(0.0);
@@ -44,6 +44,13 @@ class CorrelationResidual {
     return model_.eq18_continuous
                ? correlation::a_L_ratio_eq18_continuous(p0, c18, model_.branch_point)
                : correlation::a_L_ratio_eq18(p0, c18, model_.branch_point);
+  }
+
+  template <class T>
+  T edge_denominator(const T& p0, const T* c20) const {
+    if (!model_.eq20_hertz_limit) return correlation::edge_denominator_eq20(p0, c20);
+    const T pinned[3] = {c20[0], correlation::eq20_hertz_factor(c20), c20[2]};
+    return correlation::edge_denominator_eq20(p0, pinned);
   }
 
   ResidualTerm term_;

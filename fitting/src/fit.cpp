@@ -64,18 +64,17 @@ void fill_uncertainties(const LeastSquaresSolution& s, double reduced_chi_square
       const double d = std::sqrt(s.covariance[i][i] * s.covariance[j][j]);
       r.correlation_matrix[i][j] = d > 0.0 ? s.covariance[i][j] / d : (i == j ? 1.0 : 0.0);
     }
-  // Continuous Eq. 18: c1 = c0 / sqrt(p_b) + c2 p_b, so var c1 = g^T C g with g = (1/sqrt(p_b), p_b).
+  // A derived coefficient (continuous Eq. 18: c1 = c0 / sqrt(p_b) + c2 p_b; Eq. 20 at the Hertz
+  // limit: c1 = c0 - 16/pi^2) is linear in its block's free ones: var c1 = g^T C g.
   for (CoefficientEstimate& e : r.coefficients) {
     if (e.role != CoefficientRole::derived) continue;
-    int i0 = -1, i2 = -1;
-    for (size_t i = 0; i < n; ++i) {
-      if (free[i].block != block_eq18) continue;
-      if (free[i].index == 0) i0 = static_cast<int>(i);
-      if (free[i].index == 2) i2 = static_cast<int>(i);
-    }
-    const double g0 = 1.0 / std::sqrt(model.branch_point), g2 = model.branch_point;
-    const auto& C = s.covariance;
-    const double var = g0 * g0 * C[i0][i0] + g2 * g2 * C[i2][i2] + 2.0 * g0 * g2 * C[i0][i2];
+    const int block = e.name.rfind("eq18", 0) == 0 ? block_eq18 : block_eq20;
+    const std::vector<double> g = derived_gradient(block, model);
+    double var = 0.0;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j)
+        if (free[i].block == block && free[j].block == block)
+          var += g[free[i].index] * g[free[j].index] * s.covariance[i][j];
     e.standard_error = std::sqrt(std::max(var, 0.0) * reduced_chi_square);
   }
 }
@@ -88,6 +87,7 @@ FitResult fit_blocks(const FitTable& table, const BlockSet& free_blocks, Predict
                      CorrelationKind kind, std::string description, std::string source) {
   model.eq18_continuous = model.eq18_continuous && free_blocks[block_eq18] &&
                           model.radius == RadiusModel::eq18;
+  model.eq20_hertz_limit = model.eq20_hertz_limit && free_blocks[block_eq20];
   const std::vector<ResidualTerm> terms = build_terms(table, free_blocks, model);
   const std::vector<FreeCoefficient> free = free_coefficients(free_blocks, model);
   const int n = static_cast<int>(free.size());
@@ -161,9 +161,10 @@ FitResult fit_blocks(const FitTable& table, const BlockSet& free_blocks, Predict
   for (const FreeCoefficient& f : free)
     r.coefficients.push_back(
         estimate_for(f.block, f.index, CoefficientRole::fitted, paper_values, start, s.values));
-  if (model.eq18_continuous)
-    r.coefficients.push_back(
-        estimate_for(block_eq18, 1, CoefficientRole::derived, paper_values, start, s.values));
+  for (int b : {block_eq18, block_eq20})
+    if (free_blocks[b] && is_derived(b, 1, model))
+      r.coefficients.push_back(
+          estimate_for(b, 1, CoefficientRole::derived, paper_values, start, s.values));
   const BlockSet used = blocks_used(terms);
   for (int b = 0; b < block_count; ++b)
     if (used[b] && !free_blocks[b])
@@ -175,6 +176,7 @@ FitResult fit_blocks(const FitTable& table, const BlockSet& free_blocks, Predict
   // Before: the paper's coefficients as published (Eq. 18 discontinuous, its branch point).
   PredictionModel paper_model = model;
   paper_model.eq18_continuous = false;
+  paper_model.eq20_hertz_limit = false;
   paper_model.branch_point = paper.eq18_branch_point;
   r.quantities = quantity_statistics(terms, predictions(terms, paper_model, paper_values),
                                      predictions(terms, model, s.values));
@@ -215,13 +217,16 @@ FitReport fit_correlations(const FitTable& table, const FitOptions& options) {
   PredictionModel model;
   model.branch_point = options.start.eq18_branch_point;
   model.eq18_continuous = options.eq18_continuous;
+  model.eq20_hertz_limit = options.eq20_hertz_limit;
   CorrelationCoefficients& current = report.coefficients;
 
   auto quadrature_fit = [&]() {
     const FitTable q = quadrature_edge_points(current, options.quadrature);
     PredictionModel qm = model;
     return fit_blocks(q, only(block_eq20), qm, options, current, CorrelationKind::eq20,
-                      "Eq. 20 against Eq. 19's quadrature of w_b'(1), gamma from Eqs. 13 and 18",
+                      std::string("Eq. 20 against Eq. 19's quadrature of w_b'(1), gamma from "
+                                  "Eqs. 13 and 18") +
+                          (options.eq20_hertz_limit ? ", pinned to the Hertz limit" : ""),
                       q.source);
   };
   const std::string source = table.source.empty() ? "table" : table.source;
@@ -282,6 +287,7 @@ FitReport fit_correlations(const FitTable& table, const FitOptions& options) {
     }
   }
   report.eq18_continuous = model.eq18_continuous;
+  report.eq20_hertz_limit = model.eq20_hertz_limit;
   return report;
 }
 

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "correlation_residual.hpp"
@@ -25,13 +26,23 @@ void store_blocks(const BlockValues& v, const BlockSet& which, CorrelationCoeffi
   if (which[block_alt]) std::copy(v[block_alt].begin(), v[block_alt].end(), c.alt);
 }
 
+bool is_derived(int block, int index, const PredictionModel& model) {
+  return index == 1 && ((block == block_eq18 && model.eq18_continuous) ||
+                        (block == block_eq20 && model.eq20_hertz_limit));
+}
+
+std::vector<double> derived_gradient(int block, const PredictionModel& model) {
+  if (block == block_eq18) return {1.0 / std::sqrt(model.branch_point), 0.0, model.branch_point};
+  return {1.0, 0.0, 0.0};  // Eq. 20 at the Hertz limit: c1 = c0 - 16/pi^2
+}
+
 std::vector<FreeCoefficient> free_coefficients(const BlockSet& free_blocks,
                                                const PredictionModel& model) {
   std::vector<FreeCoefficient> out;
   for (int b = 0; b < block_count; ++b) {
     if (!free_blocks[b]) continue;
     for (int i = 0; i < block_sizes[b]; ++i) {
-      if (b == block_eq18 && model.eq18_continuous && i == 1) continue;
+      if (is_derived(b, i, model)) continue;
       out.push_back({b, i});
     }
   }
@@ -51,10 +62,12 @@ ceres::LossFunction* make_loss(const LossSpec& loss) {
   return nullptr;
 }
 
-void set_continuous_intercept(BlockValues& v, const PredictionModel& model) {
+/// Fills in the coefficients that constraints derive from the free ones.
+void set_derived(BlockValues& v, const PredictionModel& model) {
   if (model.radius == RadiusModel::eq18 && model.eq18_continuous)
     v[block_eq18][1] = correlation::eq18_continuous_intercept(v[block_eq18].data(),
                                                               model.branch_point);
+  if (model.eq20_hertz_limit) v[block_eq20][1] = correlation::eq20_hertz_factor(v[block_eq20].data());
 }
 
 }  // namespace
@@ -65,7 +78,7 @@ LeastSquaresSolution solve_least_squares(const std::vector<ResidualTerm>& terms,
                                          int max_iterations) {
   LeastSquaresSolution out;
   out.values = start;
-  set_continuous_intercept(out.values, model);
+  set_derived(out.values, model);
   std::array<double*, block_count> p;
   for (int b = 0; b < block_count; ++b) p[b] = out.values[b].data();
 
@@ -76,9 +89,11 @@ LeastSquaresSolution solve_least_squares(const std::vector<ResidualTerm>& terms,
                              p[0], p[1], p[2], p[3]);
   for (int b = 0; b < block_count; ++b)
     if (!free_blocks[b]) problem.SetParameterBlockConstant(p[b]);
-  // Continuity of Eq. 18 eliminates c[1]: hold it in the parameter block, the functor derives it.
-  if (free_blocks[block_eq18] && model.eq18_continuous)
-    problem.SetManifold(p[block_eq18], new ceres::SubsetManifold(3, {1}));
+  // A constraint (continuous Eq. 18, Eq. 20 at the Hertz limit) eliminates c[1]: hold it in the
+  // parameter block; the functor derives it from the others.
+  for (int b : {block_eq18, block_eq20})
+    if (free_blocks[b] && is_derived(b, 1, model))
+      problem.SetManifold(p[b], new ceres::SubsetManifold(3, {1}));
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
@@ -90,7 +105,7 @@ LeastSquaresSolution solve_least_squares(const std::vector<ResidualTerm>& terms,
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
-  set_continuous_intercept(out.values, model);
+  set_derived(out.values, model);
 
   out.termination = ceres::TerminationTypeToString(summary.termination_type);
   out.message = summary.message;
@@ -120,7 +135,8 @@ LeastSquaresSolution solve_least_squares(const std::vector<ResidualTerm>& terms,
   }
   const std::vector<FreeCoefficient> coefs = free_coefficients(free_blocks, model);
   const size_t n = coefs.size();
-  out.covariance.assign(n, std::vector<double>(n, 0.0));
+  out.covariance.resize(n);
+  for (std::vector<double>& row : out.covariance) row.resize(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = 0; j < n; ++j) {
       const int bi = coefs[i].block, bj = coefs[j].block;
@@ -135,7 +151,7 @@ LeastSquaresSolution solve_least_squares(const std::vector<ResidualTerm>& terms,
 std::vector<double> predictions(const std::vector<ResidualTerm>& terms, const PredictionModel& model,
                                 const BlockValues& values) {
   BlockValues v = values;
-  set_continuous_intercept(v, model);
+  set_derived(v, model);
   std::vector<double> out;
   out.reserve(terms.size());
   for (const ResidualTerm& t : terms)

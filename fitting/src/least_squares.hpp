@@ -20,6 +20,12 @@ struct FreeCoefficient {
   int block;
   int index;
 };
+/// True for a coefficient that a constraint derives from the others of its block: Eq. 18's c[1]
+/// when continuous, Eq. 20's c[1] at the Hertz limit.
+bool is_derived(int block, int index, const PredictionModel& model);
+/// d(derived coefficient) / d(each coefficient of its block).
+std::vector<double> derived_gradient(int block, const PredictionModel& model);
+
 std::vector<FreeCoefficient> free_coefficients(const BlockSet& free_blocks,
                                                const PredictionModel& model);
 

@@ -22,6 +22,7 @@ enum class RadiusModel { eq18, alt };
 struct PredictionModel {
   RadiusModel radius = RadiusModel::eq18;
   bool eq18_continuous = false;
+  bool eq20_hertz_limit = false;  ///< Eq. 20's c[1] derived from D(1) = 16/pi^2
   double branch_point = 0.47;
 };
 

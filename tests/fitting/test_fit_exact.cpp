@@ -171,3 +171,34 @@ TEST_CASE("Eq. 20 against Eq. 19's quadrature: the refit is closer than the pape
   CHECK(q.rms_rel_after < q.rms_rel_before);  // least squares minimises the (relative) RMS
   CHECK(r.covariance_available);
 }
+
+TEST_CASE("Eq. 20 pinned to the Hertz limit: exact refit, and D(1) = 16/pi^2 on the quadrature") {
+  // Hertz (P0' = 1, gamma = 1/2): Eq. 19 gives w_b'(1) = pi^2/16 (equations.md sec. 4), so
+  // D(1) = c0 - c1 = 16/pi^2.
+  const double hertz_D = 16.0 / (pi * pi);
+  CorrelationCoefficients truth;
+  truth.eq20[1] = truth.eq20[0] - hertz_D;  // 3.16886 instead of the paper's 3.17
+  SyntheticOptions g = test::paper_range_grid();
+  g.a_L_ratio = g.kappa_ratio = false;
+  FitOptions o = options_for(CorrelationKind::eq20, perturbed());
+  o.eq20_hertz_limit = true;
+  FitReport rep = fit_correlations(synthetic_points(truth, g), o);
+  check_exact(rep.fits.at(0), truth.eq20, "eq20", 3);
+  CHECK(rep.fits[0].parameter_count == 2);
+  CHECK(coefficient(rep.fits[0], "eq20[1]").role == CoefficientRole::derived);
+  CHECK(rep.eq20_hertz_limit);
+
+  o.start = CorrelationCoefficients{};
+  o.quadrature.points = 60;
+  rep = fit_correlations(FitTable{}, o);
+  const FitResult& r = rep.fits.at(0);
+  REQUIRE(r.report.usable());
+  CHECK(rep.coefficients.eq20[0] - rep.coefficients.eq20[1] == Approx(hertz_D).epsilon(1e-14));
+  // c1 = c0 - const: its standard error is c0's.
+  CHECK(*coefficient(r, "eq20[1]").standard_error == Approx(*coefficient(r, "eq20[0]").standard_error));
+  // Pinned, the worst case stays near the paper's (4.75 %) instead of the unconstrained fit's
+  // miss at the Hertz end (measured 6.9 % there): a bound that the unconstrained fit fails.
+  CHECK(r.quantities.at(0).max_rel_after < 0.055);
+  o.eq20_hertz_limit = false;
+  CHECK(fit_correlations(FitTable{}, o).fits.at(0).quantities.at(0).max_rel_after > 0.055);
+}

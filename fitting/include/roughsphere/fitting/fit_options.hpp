@@ -40,6 +40,9 @@ struct FitOptions {
   /// Constrain Eq. 18 to be continuous at the branch point: fit c[0] and c[2], derive c[1]
   /// (correlation::eq18_continuous_intercept).
   bool eq18_continuous = false;
+  /// Pin Eq. 20 to the Hertz limit D(1) = 16/pi^2 (Eq. 19 at gamma = 1/2): fit c[0] and c[2],
+  /// derive c[1] (correlation::eq20_hertz_factor).
+  bool eq20_hertz_limit = false;
   LossKind loss = LossKind::none;
   /// Robust loss scale in residual units (relative difference, or number of standard
   /// uncertainties when points carry one). Default: k * 1.4826 * MAD of the least-squares

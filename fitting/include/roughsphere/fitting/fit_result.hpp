@@ -85,6 +85,7 @@ struct FitReport {
   std::vector<FitResult> fits;
   CorrelationCoefficients coefficients;  ///< the start with every fitted block replaced
   bool eq18_continuous = false;
+  bool eq20_hertz_limit = false;
   /// Everything converged and every covariance was available.
   bool usable() const noexcept;
 };

@@ -87,6 +87,14 @@ T edge_denominator_eq20(const T& p0_ratio, const C* c) {
   return c[0] - c[1] * power(p0_ratio, c[2]);
 }
 
+/// Eq. 20 pinned to the Hertz limit: at P0' = 1 the profile is Hertz's (gamma = 1/2), for which
+/// Eq. 19 gives w_b'(1) = pi^2/16 exactly, so D(1) = c[0] - c[1] = 16/pi^2 = 1.62114. Returns the
+/// c[1] that satisfies it (the paper's 4.79 - 3.17 = 1.62 meets it to 0.07 %).
+template <class C>
+C eq20_hertz_factor(const C* c) {
+  return c[0] - C(16.0 / (pi * pi));
+}
+
 /// Eq. 24: kappa' = kappa / kappa_H = 0.5 a_L'^2 + 8 P0' a_L' / (pi^2 D).
 template <class T>
 T kappa_ratio_eq24(const T& p0_ratio, const T& a_L_ratio, const T& edge_denominator) {
