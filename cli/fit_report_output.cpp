@@ -13,9 +13,37 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-nlohmann::json side(double rms, double max_abs, int worst, const std::optional<double>& r2) {
+nlohmann::json point_json(const FitPoint& p) {
+  nlohmann::json j = nlohmann::json::object();
+  if (!p.set.empty()) j["set"] = p.set;
+  auto put = [&](const char* key, const std::optional<double>& v) {
+    if (v) j[key] = *v;
+  };
+  put("alpha", p.alpha);
+  put("tau", p.tau);
+  put("P0_ratio", p.P0_ratio);
+  put("a_L_ratio", p.a_L_ratio);
+  put("omega_b_edge_ratio", p.omega_b_edge_ratio);
+  put("kappa_ratio", p.kappa_ratio);
+  return j;
+}
+
+nlohmann::json side(double rms, double max_abs, int worst, const FitPoint& point,
+                    const std::optional<double>& r2) {
   return {{"rms_rel", rms}, {"max_rel", max_abs}, {"worst_point", worst},
-          {"r_squared", optional_number(r2)}};
+          {"worst", point_json(point)}, {"r_squared", optional_number(r2)}};
+}
+
+/// "point 17 (set KYH, alpha 0.5, tau 300, P0' 0.61)"
+std::string describe(int index, const FitPoint& p) {
+  std::string s = fmt::format("point {}", index);
+  std::string inner;
+  auto add = [&](const std::string& part) { inner += (inner.empty() ? "" : ", ") + part; };
+  if (!p.set.empty()) add("set " + p.set);
+  if (p.alpha) add(fmt::format("alpha {:.4g}", *p.alpha));
+  if (p.tau) add(fmt::format("tau {:.4g}", *p.tau));
+  if (p.P0_ratio) add(fmt::format("P0' {:.4g}", *p.P0_ratio));
+  return inner.empty() ? s : s + " (" + inner + ")";
 }
 
 std::string fmt_optional(const std::optional<double>& v, const char* spec = "{:.4g}") {
@@ -57,9 +85,9 @@ nlohmann::json to_json(const FitResult& r) {
     q.push_back({{"quantity", to_string(s.quantity)},
                  {"points", s.points},
                  {"before", side(s.rms_rel_before, s.max_rel_before, s.worst_point_before,
-                                 s.r_squared_before)},
+                                 s.worst_before, s.r_squared_before)},
                  {"after", side(s.rms_rel_after, s.max_rel_after, s.worst_point_after,
-                                s.r_squared_after)}});
+                                s.worst_after, s.r_squared_after)}});
   j["quantities"] = q;
   if (r.robust) {
     const RobustEffect& e = *r.robust;
@@ -147,6 +175,10 @@ std::string to_table(const FitReport& rep) {
                          100 * q.rms_rel_after, 100 * q.max_rel_before, 100 * q.max_rel_after,
                          fmt_optional(q.r_squared_before, "{:.5f}"),
                          fmt_optional(q.r_squared_after, "{:.5f}"));
+    for (const QuantityStatistics& q : r.quantities)
+      out += fmt::format("  worst {}: before at {}, after at {}\n", to_string(q.quantity),
+                         describe(q.worst_point_before, q.worst_before),
+                         describe(q.worst_point_after, q.worst_after));
     if (r.robust) {
       const RobustEffect& e = *r.robust;
       out += fmt::format("  robust loss {} with scale {:.4g} ({}); {} residual(s) beyond it\n",

@@ -180,6 +180,10 @@ FitResult fit_blocks(const FitTable& table, const BlockSet& free_blocks, Predict
   paper_model.branch_point = paper.eq18_branch_point;
   r.quantities = quantity_statistics(terms, predictions(terms, paper_model, paper_values),
                                      predictions(terms, model, s.values));
+  for (QuantityStatistics& q : r.quantities) {
+    q.worst_before = table.points.at(static_cast<size_t>(q.worst_point_before));
+    q.worst_after = table.points.at(static_cast<size_t>(q.worst_point_after));
+  }
   store_blocks(s.values, free_blocks, current);
   return r;
 }

@@ -177,6 +177,10 @@ TEST_CASE("robust loss: one gross outlier moves least squares, Huber and Cauchy 
                               .standard_error);  // the outlier matters to least squares
     CHECK(std::abs(coefficient(r, "eq17[0]").value - c_clean) < 0.25 * ls_pull);
     CHECK(r.robust->outliers >= 1);
+    // The report points at the outlier as the worst case, before and after.
+    CHECK(r.quantities.at(0).worst_point_before == bad);
+    CHECK(r.quantities.at(0).worst_point_after == bad);
+    CHECK(*r.quantities.at(0).worst_after.alpha == *table.points[bad].alpha);
     CHECK(r.robust->scale_from_mad);
     // The effect is reported in units of the least-squares standard error (which the outlier
     // inflates, so the shift in those units stays small).

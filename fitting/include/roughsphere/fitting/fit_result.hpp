@@ -41,6 +41,7 @@ struct QuantityStatistics {
   double rms_rel_after = 0.0;
   double max_rel_after = 0.0;
   int worst_point_after = -1;
+  FitPoint worst_before, worst_after;  ///< copies of those points (alpha, tau, set, ...)
   /// 1 - sum (y - y_hat)^2 / sum (y - mean y)^2 on unweighted absolute residuals; nullopt when
   /// all observed values are equal.
   std::optional<double> r_squared_before, r_squared_after;
