@@ -17,3 +17,6 @@ roughsphere_add_benchmark(speed_vs_error speed_vs_error.cpp)
 # The compact model's evaluation and one Eq. 19 quadrature.
 roughsphere_add_benchmark(bench_compact bench_compact.cpp)
 
+# The fitting library: refit of Eq. 17 on 10,000 points, and of Eq. 20 against Eq. 19.
+roughsphere_add_benchmark(bench_fit bench_fit.cpp)
+target_link_libraries(bench_fit PRIVATE roughsphere::fitting)

@@ -5,6 +5,7 @@
 
 #include "datasets_command.hpp"
 #include "exit_codes.hpp"
+#include "fit_command.hpp"
 #include "option_error.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 #include "solve_command.hpp"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   SolveCommand solve(app);
   DatasetsCommand datasets(app);
+  FitCommand fit(app);
 
   // CLI11 reports an unknown first word only as "a subcommand is required": name it instead.
   auto is_subcommand = [&app](const std::string& word) {
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   try {
     if (solve.selected()) return solve.run();
     if (datasets.selected()) return datasets.run();
+    if (fit.selected()) return fit.run();
   } catch (const OptionError& e) {
     std::cerr << "roughsphere: " << e.what() << '\n';
     return exit_bad_input;

@@ -1,6 +1,7 @@
 #pragma once
 // `roughsphere solve --model hertz|compact|full|gt ...`: one contact, one model.
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "contact_options.hpp"
@@ -20,6 +21,7 @@ class SolveCommand {
   FullModelCliOptions full_;
   std::string model_ = "compact";
   std::string radius_correlation_ = "eq18";
+  std::optional<std::string> coefficients_file_;  ///< from `roughsphere fit --out`
   bool json_ = false;
 };
 

@@ -38,3 +38,12 @@ roughsphere_add_test(test_datasets
   LIBS roughsphere::datasets roughsphere_hdf5)
 roughsphere_add_test(test_cli_datasets SOURCES cli/test_cli_datasets.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_datasets roughsphere)
+
+# --- fitting (issue 5) ---
+roughsphere_add_test(test_fitting
+  SOURCES fitting/test_fit_exact.cpp fitting/test_fit_degenerate.cpp fitting/test_fit_monte_carlo.cpp
+  LIBS roughsphere::fitting)
+roughsphere_add_test(test_fitting_cli
+  SOURCES fitting/test_fit_files.cpp fitting/test_fit_cli.cpp cli/run_cli.cpp
+  LIBS roughsphere_cli_lib roughsphere::fitting nlohmann_json::nlohmann_json)
+add_dependencies(test_fitting_cli roughsphere)
