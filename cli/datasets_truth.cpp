@@ -1,19 +1,37 @@
 #include "datasets_truth.hpp"
 
 #include "roughsphere/model/compact.hpp"
+#include "roughsphere/model/full_model.hpp"
 #include "roughsphere/model/invalid_input.hpp"
+#include "roughsphere/reports/validation_run.hpp"
 
 namespace roughsphere::cli {
 
 ContactParameters contact_of(const datasets::DataSet& set, double load_N) {
-  ContactParameters c;
-  c.rho_m = set.rho_m;
-  c.Eprime_Pa = effective_modulus_Pa({set.E1_Pa, set.nu1}, {set.E2_Pa, set.nu2});
-  c.sigma_m = set.sigma_m;
-  c.slope = set.slope;
-  c.load_N = load_N;
-  return c;
+  return reports::contact_of(set, load_N);
 }
+
+namespace {
+
+/// A truth model from a full-model solve of the set's specimen at one load.
+template <class Solve>
+datasets::TruthModel full_truth(Solve solve) {
+  return [solve](const datasets::DataSet& set, double load_N) {
+    datasets::TruthPoint t;
+    try {
+      const FullModelResult r = solve(set, contact_of(set, load_N));
+      t.contact_radius_m = r.a_L_m;
+      t.compliance_m = r.kappa_m;
+      t.usable = r.report.usable();
+      t.message = r.report.message;
+    } catch (const InvalidInput& e) {
+      t.message = e.what();
+    }
+    return t;
+  };
+}
+
+}  // namespace
 
 std::map<std::string, datasets::TruthModel> datasets_truth_models() {
   std::map<std::string, datasets::TruthModel> models;
@@ -30,6 +48,21 @@ std::map<std::string, datasets::TruthModel> datasets_truth_models() {
     }
     return t;
   };
+  // The full numerical model with the set's microhardness (c1, c2 or H_mic).
+  models["full"] = full_truth([](const datasets::DataSet& set, const ContactParameters& c) {
+    if (!(set.c1_Pa && set.c2) && !set.H_mic_Pa)
+      throw InvalidInput("c1_Pa", "set " + set.name + " gives no microhardness (c1 and c2, or H_mic)");
+    const MicrohardnessParameters h = set.c1_Pa && set.c2 ? MicrohardnessParameters{*set.c1_Pa, *set.c2}
+                                                          : MicrohardnessParameters::constant(*set.H_mic_Pa);
+    return solve_plastic(c, h);
+  });
+  // Greenwood-Tripp (elastic asperities) with the set's mu.
+  models["greenwood-tripp"] = full_truth([](const datasets::DataSet& set, const ContactParameters& c) {
+    if (!set.mu) throw InvalidInput("mu", "set " + set.name + " gives no Greenwood-Tripp mu");
+    GreenwoodTrippParameters g;
+    g.mu = *set.mu;
+    return solve_greenwood_tripp(c, g);
+  });
   return models;
 }
 

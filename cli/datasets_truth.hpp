@@ -13,8 +13,8 @@ namespace roughsphere::cli {
 /// The contact of one point of a data set: E' from Eq. 1, the set's rho, sigma and m, the load.
 ContactParameters contact_of(const datasets::DataSet& set, double load_N);
 
-/// Available truth models. Now: "compact" (Eqs. 17, 18, 20, 23; for test runs). The full numerical
-/// model ("full") and Greenwood-Tripp ("greenwood-tripp") are registered here when they exist.
+/// Available truth models: "compact" (Eqs. 17, 18, 20, 23; for test runs), "full" (the full
+/// numerical model, plastic asperities) and "greenwood-tripp" (elastic asperities).
 std::map<std::string, datasets::TruthModel> datasets_truth_models();
 
 }  // namespace roughsphere::cli

@@ -8,7 +8,9 @@
 #include "fit_command.hpp"
 #include "option_error.hpp"
 #include "roughsphere/model/invalid_input.hpp"
+#include "report_command.hpp"
 #include "solve_command.hpp"
+#include "sweep_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace roughsphere::cli;
@@ -17,6 +19,8 @@ int main(int argc, char** argv) {
   SolveCommand solve(app);
   DatasetsCommand datasets(app);
   FitCommand fit(app);
+  SweepCommand sweep(app);
+  ReportCommand report(app);
 
   // CLI11 reports an unknown first word only as "a subcommand is required": name it instead.
   auto is_subcommand = [&app](const std::string& word) {
@@ -43,6 +47,8 @@ int main(int argc, char** argv) {
     if (solve.selected()) return solve.run();
     if (datasets.selected()) return datasets.run();
     if (fit.selected()) return fit.run();
+    if (sweep.selected()) return sweep.run();
+    if (report.selected()) return report.run();
   } catch (const OptionError& e) {
     std::cerr << "roughsphere: " << e.what() << '\n';
     return exit_bad_input;

@@ -7,10 +7,14 @@ add_library(roughsphere_reports
   src/plot.cpp
   src/html.cpp
   src/figures.cpp
+  src/envelope.cpp
+  src/validation_run.cpp
+  src/physics_figures.cpp
+  src/report.cpp
 )
 add_library(roughsphere::reports ALIAS roughsphere_reports)
 target_include_directories(roughsphere_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roughsphere_reports
-  PUBLIC roughsphere::model nlohmann_json::nlohmann_json
+  PUBLIC roughsphere::model roughsphere::datasets nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt toml11::toml11 roughsphere_warnings)
 target_compile_features(roughsphere_reports PUBLIC cxx_std_17)

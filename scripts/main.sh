@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The README's main command: set up, build, and run the main job.
+# The README's main command: set up, build, and run the validation report on the shipped data
+# sets. The report goes to out/report (this script's own output folder, replaced each run); the
+# exit code is the report's: 0 all accuracy gates passed, 1 a gate failed, 2 bad input.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-# Until the validation report exists (issue 6), the main job demonstrates `solve`.
-build/bin/roughsphere solve --model hertz --rho 25mm --Eprime 112GPa --sigma 1um --F 50N
-build/bin/roughsphere solve --model compact --rho 25mm --Eprime 112GPa --sigma 1um --F 50N
+mkdir -p out
+build/bin/roughsphere report --out out/report --force

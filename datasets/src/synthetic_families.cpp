@@ -4,9 +4,12 @@
 // compliance for some specimens -- but none of their numbers: no public digitized copy of those
 // measurements exists, and these sets say they are synthetic.
 //
-// Together the loads, radii and roughnesses cover alpha from about 0.008 to 20 and tau from about
-// 15 to 1450 (Hertz estimates with E' of the pair; `roughsphere datasets list` prints each set's
-// range). Maximum Hertz pressures stay below about 3.5 GPa.
+// Together the loads, radii and roughnesses cover alpha from about 0.013 to 20 and a wide tau range
+// (Hertz estimates with E' of the pair; `roughsphere datasets list` prints each set's range).
+// Loads are capped where the full plastic model leaves its validity: with c2 < 0 the pressure an
+// asperity layer can carry has a maximum (at lambda*), so a Hertz pressure approaching the
+// microhardness (above about 2 GPa for the steel plates, 0.7 GPa for the copper ones) has no valid
+// solution; the generator refuses such a point rather than ship it, and these loads avoid them.
 //
 // Inputs and their provenance:
 // - Steel: E = 207 GPa, nu = 0.3; copper: E = 119 GPa, nu = 0.33 (typical handbook values).
@@ -64,14 +67,14 @@ const std::vector<SyntheticFamily>& shipped_families() {
   static const std::vector<SyntheticFamily> families = [] {
     const Plate st = Plate::steel, cu = Plate::copper;
     return std::vector<SyntheticFamily>{
-        // Near-Hertz: smooth surfaces, heavy loads (alpha about 0.008 to 0.25).
-        family("ss-r2.5mm-s0.1um", st, 2.5, 0.1, 0.0230, {2, 5, 10, 20, 50, 100}, false),
-        family("ss-r12.7mm-s0.12um", st, 12.7, 0.12, 0.0252, {20, 50, 100, 200, 500, 1000}, false),
-        family("sc-r4mm-s0.2um", cu, 4.0, 0.2, 0.0329, {5, 10, 20, 50, 100, 200, 500}, false),
+        // Near-Hertz: smooth surfaces, heavy loads (alpha about 0.013 to 0.4).
+        family("ss-r2.5mm-s0.1um", st, 2.5, 0.1, 0.0230, {1, 2, 5, 10, 20}, false),
+        family("ss-r12.7mm-s0.12um", st, 12.7, 0.12, 0.0252, {20, 50, 100, 200, 500}, false),
+        family("sc-r25mm-s0.2um", cu, 25.0, 0.2, 0.0329, {5, 10, 20, 50, 100}, false),
         // Transition (alpha about 0.06 to 8).
-        family("ss-r6.35mm-s0.4um", st, 6.35, 0.4, 0.0472, {2, 5, 10, 20, 50, 100, 200}, false),
+        family("ss-r6.35mm-s0.4um", st, 6.35, 0.4, 0.0472, {2, 5, 10, 20, 50, 100}, false),
         family("ss-r12.7mm-s1.2um", st, 12.7, 1.2, 0.0836, {1, 2, 5, 10, 20, 50, 100, 200}, true),
-        family("sc-r12.7mm-s1.5um", cu, 12.7, 1.5, 0.0938, {1, 2, 5, 10, 20, 50, 100, 200}, true),
+        family("sc-r12.7mm-s1.5um", cu, 12.7, 1.5, 0.0938, {1, 2, 5, 10, 20, 50, 100}, true),
         // Rough (alpha up to about 20); large radii give the high tau.
         family("ss-r25mm-s3um", st, 25.0, 3.0, 0.135, {2, 5, 10, 20, 50, 100, 200, 500}, true),
         family("ss-r50mm-s8um", st, 50.0, 8.0, 0.224, {10, 20, 50, 100, 200, 500, 1000}, false),

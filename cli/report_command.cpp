@@ -1,0 +1,115 @@
+#include "report_command.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "coefficients_file.hpp"
+#include "exit_codes.hpp"
+#include "option_error.hpp"
+#include "progress.hpp"
+#include "roughsphere/reports/report.hpp"
+
+namespace roughsphere::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The shipped data: every data-set file in datasets/data, the sweep beside them, and the gates
+// file that records the shipped sets' known departures.
+const fs::path kDataDir = ROUGHSPHERE_DATA_DIR;
+constexpr const char* kSweepName = "full-model-sweep.h5";
+constexpr const char* kGatesName = "gates.toml";
+
+std::vector<std::string> shipped_data_files() {
+  std::vector<std::string> files;
+  if (fs::is_directory(kDataDir))
+    for (const auto& entry : fs::directory_iterator(kDataDir))
+      if (entry.path().extension() == ".h5" && entry.path().filename() != kSweepName)
+        files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void require_readable(const std::string& option, const std::string& path) {
+  if (!fs::is_regular_file(path)) throw OptionError(option, "'" + path + "' is not a readable file");
+}
+
+}  // namespace
+
+ReportCommand::ReportCommand(CLI::App& app) {
+  command_ = app.add_subcommand("report", "validation report: every data set through every model, with accuracy gates");
+  command_->add_option("--data", data_, "data-set HDF5 file (repeatable; default: the shipped sets in datasets/data)");
+  command_->add_option("--sweep", sweep_, "full-model sweep for the validity envelope (default: datasets/data/full-model-sweep.h5)");
+  command_->add_option("--coefficients", coefficients_, "correlation coefficients file from `roughsphere fit`");
+  command_->add_option("--baseline", baseline_, "an earlier summary.json: fail when an RMS grows beyond the margin");
+  command_->add_option("--gates", gates_, "TOML gates file merged onto the defaults (default with the shipped data: datasets/data/gates.toml)");
+  command_->add_flag("--no-default-gates-file", no_default_gates_file_, "do not merge datasets/data/gates.toml");
+  command_->add_option("--out", out_, "output folder (index.html, summary.json, summary.md, gates.junit.xml)")->required();
+  command_->add_flag("--force", force_, "replace an existing, non-empty output folder");
+  command_->add_flag("--no-speed", no_speed_, "skip the speed-against-error timing");
+}
+
+int ReportCommand::run() const {
+  reports::ReportRequest request;
+  const bool shipped = data_.empty();
+  request.data_files = shipped ? shipped_data_files() : data_;
+  if (request.data_files.empty())
+    throw OptionError("--data", "no data files given and none shipped in " + kDataDir.string());
+  for (const std::string& f : request.data_files) require_readable("--data", f);
+
+  if (sweep_) {
+    require_readable("--sweep", *sweep_);
+    request.sweep_file = *sweep_;
+  } else if (fs::is_regular_file(kDataDir / kSweepName)) {
+    request.sweep_file = (kDataDir / kSweepName).string();
+  }
+  if (gates_) {
+    require_readable("--gates", *gates_);
+    request.gates_file = *gates_;
+  } else if (shipped && !no_default_gates_file_ && fs::is_regular_file(kDataDir / kGatesName)) {
+    request.gates_file = (kDataDir / kGatesName).string();
+  }
+  if (baseline_) {
+    require_readable("--baseline", *baseline_);
+    request.baseline_file = *baseline_;
+  }
+  if (coefficients_) {
+    request.coefficients = read_coefficients_file(*coefficients_).coefficients;
+    request.coefficients_label = *coefficients_;
+  }
+  request.generator = std::string("roughsphere ") + ROUGHSPHERE_VERSION;
+  request.speed = !no_speed_;
+  const ProgressLine progress;
+  request.progress = [&progress](const std::string& s) { progress.show("report: " + s); };
+
+  // Refuse an occupied output folder before the work, not after it.
+  if (fs::exists(out_) && !(fs::is_directory(out_) && fs::is_empty(out_)) && !force_)
+    throw OptionError("--out", "'" + out_ + "' exists and is not empty; pass --force to replace it");
+
+  reports::Report report;
+  try {
+    report = reports::build_report(request);
+    reports::write_report(report, out_, force_);
+  } catch (const reports::ReportInputError& e) {
+    progress.finish();
+    throw OptionError("report", e.what());
+  }
+  progress.finish();
+
+  int failed = 0;
+  for (const reports::GateOutcome& g : report.data.gates) {
+    if (g.passed) continue;
+    ++failed;
+    std::cout << fmt::format("FAIL {} gate: {} {} set {}: measured RMS {:.2f} % > limit {:.2f} %{}\n", g.kind,
+                             g.row.model, reports::to_string(g.row.quantity), g.row.set, 100 * g.measured_rms,
+                             100 * g.limit, g.note.empty() ? "" : " (" + g.note + ")");
+  }
+  std::cout << fmt::format("{} of {} gates passed; report: {}\n", report.data.gates.size() - failed,
+                           report.data.gates.size(), (fs::absolute(out_) / "index.html").string());
+  return failed ? exit_gate_failed : exit_ok;
+}
+
+}  // namespace roughsphere::cli
