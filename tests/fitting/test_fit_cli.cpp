@@ -140,3 +140,18 @@ TEST_CASE("fit --correlation eq20 needs no data: it fits Eq. 19's quadrature") {
   const auto& q = j["fits"][0]["quantities"][0];
   CHECK(q["after"]["rms_rel"].get<double>() < q["before"]["rms_rel"].get<double>());
 }
+
+TEST_CASE("fit: undetermined coefficients exit 3 and write no file") {
+  // See test_fit_degenerate.cpp: P0' ~ 1e-7 leaves Eq. 20's c1, c2 undetermined.
+  TempDir dir;
+  std::string csv = "P0_ratio,omega_b_edge_ratio\n";
+  for (int i = 1; i <= 6; ++i) csv += std::to_string(i) + "e-7,0.2" + std::to_string(i) + "\n";
+  test::write_text(dir.file("d.csv"), csv);
+  const auto run = run_cli("fit --correlation eq20 --data '" + dir.file("d.csv") + "' --out '" +
+                           dir.file("c.json") + "' --json");
+  CHECK(run.exit_code == 3);
+  const auto j = nlohmann::json::parse(run.out);
+  CHECK(j["written"] == false);
+  CHECK(j["fits"][0]["covariance_available"] == false);
+  CHECK_FALSE(std::filesystem::exists(dir.file("c.json")));
+}

@@ -98,3 +98,23 @@ TEST_CASE("unknown names and a bad quadrature sweep") {
   CHECK_THROWS_WITH(quadrature_edge_points(CorrelationCoefficients{}, s),
                     Contains("quadrature.points = 1"));
 }
+
+TEST_CASE("a rank-deficient Jacobian is reported, not hidden") {
+  // P0' ~ 1e-7: the Eq. 20 term c1 P0'^c2 is ~1e-21, so c1 and c2 are numerically undetermined
+  // (the checks on distinct values pass; only the covariance can tell).
+  FitTable t;
+  for (int i = 1; i <= 6; ++i) {
+    FitPoint p;
+    p.P0_ratio = 1e-7 * i;
+    p.omega_b_edge_ratio = 0.2 + 0.01 * i;
+    t.points.push_back(p);
+  }
+  FitOptions o;
+  o.correlation = CorrelationKind::eq20;
+  const FitReport rep = fit_correlations(t, o);
+  const FitResult& r = rep.fits.at(0);
+  CHECK_FALSE(r.covariance_available);
+  CHECK_THAT(r.covariance_message, Contains("rank-deficient"));
+  CHECK_FALSE(r.coefficients.at(0).standard_error.has_value());
+  CHECK_FALSE(rep.usable());
+}
