@@ -4,8 +4,15 @@
 #include <fstream>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "fit_points_csv.hpp"
 #include "option_error.hpp"
+#include "roughsphere/datasets/data_error.hpp"
+#include "roughsphere/datasets/store.hpp"
+#include "roughsphere/datasets/sweep_table.hpp"
+#include "roughsphere/model/hertz.hpp"
+#include "roughsphere/reports/validation_run.hpp"
 
 namespace roughsphere::cli {
 namespace {
@@ -38,11 +45,87 @@ fitting::FitTable select_sets(fitting::FitTable table, const std::vector<std::st
   return table;
 }
 
+/// The full-model sweep: every converged row with 0.01 <= P0' (the range the paper fitted on)
+/// gives P0', a_L', w_b'(1) and kappa'. Each (c2, c1/E') slice is a "set", named like
+/// "c2=-0.23,c1/E'=0.05598".
+fitting::FitTable points_from_sweep(const datasets::SweepTable& t, const std::string& path) {
+  fitting::FitTable table;
+  table.source = path + " (full-model sweep, converged rows with P0' >= 0.01)";
+  const auto& alpha = t.column("alpha").values;
+  const auto& tau = t.column("tau").values;
+  const auto& c2 = t.column("c2").values;
+  const auto& c1 = t.column("c1_over_Eprime").values;
+  const auto& P0 = t.column("P0_ratio").values;
+  const auto& aL = t.column("a_L_ratio").values;
+  const auto& edge = t.column("omega_b_edge_ratio").values;
+  const auto& kappa = t.column("kappa_ratio").values;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (t.status[i] != "converged" || !(P0[i] >= 0.01)) continue;
+    fitting::FitPoint p;
+    p.alpha = alpha[i];
+    p.tau = tau[i];
+    p.P0_ratio = P0[i];
+    p.a_L_ratio = aL[i];
+    p.omega_b_edge_ratio = edge[i];
+    p.kappa_ratio = kappa[i];
+    p.set = fmt::format("c2={:.4g},c1/E'={:.4g}", c2[i], c1[i]);
+    table.points.push_back(p);
+  }
+  return table;
+}
+
+/// Measurement sets: a_L' = a_L / a_H and kappa' = kappa / kappa_H at each load, with the relative
+/// uncertainty of the radius reading (or of the compliance where only it is given).
+fitting::FitTable points_from_data_file(const datasets::DataFile& f) {
+  fitting::FitTable table;
+  table.source = f.path;
+  for (const datasets::DataSet& set : f.sets)
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      const ContactParameters c = reports::contact_of(set, set.load_N[i]);
+      const HertzResult h = hertz(c);
+      const DimensionlessGroups g = groups_of(c, h);
+      fitting::FitPoint p;
+      p.alpha = g.alpha;
+      p.tau = g.tau;
+      p.set = set.name;
+      if (set.has_contact_radius()) p.a_L_ratio = set.contact_radius_m[i] / h.a_H_m;
+      if (set.has_compliance()) p.kappa_ratio = set.compliance_m[i] / h.kappa_H_m;
+      if (!set.contact_radius_uncertainty_m.empty())
+        p.rel_uncertainty = set.contact_radius_uncertainty_m[i] / set.contact_radius_m[i];
+      else if (!set.compliance_uncertainty_m.empty() && !set.has_contact_radius())
+        p.rel_uncertainty = set.compliance_uncertainty_m[i] / set.compliance_m[i];
+      table.points.push_back(p);
+    }
+  // A fit takes per-point uncertainties from every point or from none.
+  const bool all = std::all_of(table.points.begin(), table.points.end(),
+                               [](const fitting::FitPoint& p) { return p.rel_uncertainty.has_value(); });
+  if (!all)
+    for (auto& p : table.points) p.rel_uncertainty.reset();
+  return table;
+}
+
+fitting::FitTable load_hdf5(const std::string& path) {
+  try {
+    return points_from_sweep(datasets::read_sweep_table(path), path);
+  } catch (const datasets::DataError&) {
+    // Not a sweep: read it as a data-set file (its error is the one worth reporting).
+  }
+  try {
+    return points_from_data_file(datasets::read_data_file(path));
+  } catch (const datasets::DataError& e) {
+    throw OptionError("--data", std::string(e.what()) + " (expected a data-set file or a full-model sweep)");
+  }
+}
+
 }  // namespace
 
 fitting::FitTable load_fit_points(const std::string& path, const std::vector<std::string>& sets) {
+  if (ends_with(path, ".h5")) {
+    if (!std::ifstream(path)) throw OptionError("--data", "cannot open '" + path + "' for reading");
+    return select_sets(load_hdf5(path), sets);
+  }
   if (!ends_with(path, ".csv"))
-    throw OptionError("--data", "'" + path + "': unknown format (this build reads .csv tables)");
+    throw OptionError("--data", "'" + path + "': unknown format (expected .csv or .h5)");
   std::ifstream in(path);
   if (!in) throw OptionError("--data", "cannot open '" + path + "' for reading");
   return select_sets(read_fit_points_csv(in, path), sets);

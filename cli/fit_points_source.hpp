@@ -1,6 +1,6 @@
 #pragma once
-// Where the fit command's points come from. Today: CSV (fit_points_csv.hpp). The HDF5 data-set
-// store plugs in here (by extension) once the datasets library is merged.
+// Where the fit command's points come from, by extension: .csv (fit_points_csv.hpp), or .h5, a
+// full-model sweep (schema roughsphere-sweep) or a data-set file (schema roughsphere-datasets).
 #include <string>
 #include <vector>
 

@@ -49,3 +49,5 @@ roughsphere_add_test(test_fitting_cli
 add_dependencies(test_fitting_cli roughsphere)
 roughsphere_add_test(test_cli_report SOURCES cli/test_cli_report.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_report roughsphere)
+roughsphere_add_test(test_cli_fit_hdf5 SOURCES cli/test_cli_fit_hdf5.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_fit_hdf5 roughsphere)
