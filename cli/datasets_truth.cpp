@@ -13,13 +13,14 @@ ContactParameters contact_of(const datasets::DataSet& set, double load_N) {
 
 namespace {
 
-/// A truth model from a full-model solve of the set's specimen at one load.
+/// A truth model from any model solve of the set's specimen at one load (the result gives a_L_m,
+/// kappa_m and a report).
 template <class Solve>
-datasets::TruthModel full_truth(Solve solve) {
+datasets::TruthModel truth_from(Solve solve) {
   return [solve](const datasets::DataSet& set, double load_N) {
     datasets::TruthPoint t;
     try {
-      const FullModelResult r = solve(set, contact_of(set, load_N));
+      const auto r = solve(set, contact_of(set, load_N));
       t.contact_radius_m = r.a_L_m;
       t.compliance_m = r.kappa_m;
       t.usable = r.report.usable();
@@ -35,29 +36,17 @@ datasets::TruthModel full_truth(Solve solve) {
 
 std::map<std::string, datasets::TruthModel> datasets_truth_models() {
   std::map<std::string, datasets::TruthModel> models;
-  models["compact"] = [](const datasets::DataSet& set, double load_N) {
-    datasets::TruthPoint t;
-    try {
-      const CompactResult r = compact_model(contact_of(set, load_N));
-      t.contact_radius_m = r.a_L_m;
-      t.compliance_m = r.kappa_m;
-      t.usable = r.report.usable();
-      t.message = r.report.message;
-    } catch (const InvalidInput& e) {
-      t.message = e.what();
-    }
-    return t;
-  };
+  models["compact"] = truth_from([](const datasets::DataSet&, const ContactParameters& c) {
+    return compact_model(c);
+  });
   // The full numerical model with the set's microhardness (c1, c2 or H_mic).
-  models["full"] = full_truth([](const datasets::DataSet& set, const ContactParameters& c) {
-    if (!(set.c1_Pa && set.c2) && !set.H_mic_Pa)
-      throw InvalidInput("c1_Pa", "set " + set.name + " gives no microhardness (c1 and c2, or H_mic)");
-    const MicrohardnessParameters h = set.c1_Pa && set.c2 ? MicrohardnessParameters{*set.c1_Pa, *set.c2}
-                                                          : MicrohardnessParameters::constant(*set.H_mic_Pa);
-    return solve_plastic(c, h);
+  models["full"] = truth_from([](const datasets::DataSet& set, const ContactParameters& c) {
+    const auto hardness = reports::hardness_of(set);
+    if (!hardness) throw InvalidInput("c1_Pa", "set " + set.name + " gives no microhardness (c1 and c2, or H_mic)");
+    return solve_plastic(c, *hardness);
   });
   // Greenwood-Tripp (elastic asperities) with the set's mu.
-  models["greenwood-tripp"] = full_truth([](const datasets::DataSet& set, const ContactParameters& c) {
+  models["greenwood-tripp"] = truth_from([](const datasets::DataSet& set, const ContactParameters& c) {
     if (!set.mu) throw InvalidInput("mu", "set " + set.name + " gives no Greenwood-Tripp mu");
     GreenwoodTrippParameters g;
     g.mu = *set.mu;

@@ -30,9 +30,13 @@ SolutionSummary summarize_hertz(const ContactParameters& contact) {
   return s;
 }
 
-SolutionSummary summarize_compact(const ContactParameters& contact, const CompactResult& r) {
+namespace {
+
+/// The contract fields every model result shares by name (CompactResult, FullModelResult).
+template <class Result>
+SolutionSummary summarize_result(const char* model, const ContactParameters& contact, const Result& r) {
   SolutionSummary s;
-  s.model = "compact";
+  s.model = model;
   s.report = r.report;
   s.inputs = contact;
   s.alpha = r.groups.alpha;
@@ -50,26 +54,17 @@ SolutionSummary summarize_compact(const ContactParameters& contact, const Compac
   return s;
 }
 
+}  // namespace
+
+SolutionSummary summarize_compact(const ContactParameters& contact, const CompactResult& r) {
+  return summarize_result("compact", contact, r);
+}
+
 namespace {
 
 SolutionSummary summarize_numerical(const char* model, const ContactParameters& contact,
                                     const FullModelResult& r) {
-  SolutionSummary s;
-  s.model = model;
-  s.report = r.report;
-  s.inputs = contact;
-  s.alpha = r.groups.alpha;
-  s.tau = r.groups.tau;
-  s.a_H_m = r.hertz.a_H_m;
-  s.P0_H_Pa = r.hertz.P0_H_Pa;
-  s.P0_Pa = r.P0_Pa;
-  s.P0_ratio = r.P0_ratio;
-  s.a_L_m = r.a_L_m;
-  s.a_L_ratio = r.a_L_ratio;
-  s.gamma = r.gamma;
-  s.omega_b_edge_m = r.omega_b_edge_m;
-  s.kappa_m = r.kappa_m;
-  s.kappa_ratio = r.kappa_ratio;
+  SolutionSummary s = summarize_result(model, contact, r);
   const FullModelDiagnostics& d = r.diagnostics;
   s.diagnostics["iterations"] = d.iterations;
   s.diagnostics["load_residual"] = d.load_residual;

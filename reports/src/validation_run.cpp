@@ -35,12 +35,9 @@ std::vector<std::pair<std::string, Predictor>> models_for(const datasets::DataSe
     const CompactResult r = compact_model(c, compact);
     return Prediction{r.report.usable(), r.a_L_m, r.kappa_m};
   });
-  if ((set.c1_Pa && set.c2) || set.H_mic_Pa) {
-    const MicrohardnessParameters hardness = set.c1_Pa && set.c2
-                                                 ? MicrohardnessParameters{*set.c1_Pa, *set.c2}
-                                                 : MicrohardnessParameters::constant(*set.H_mic_Pa);
+  if (const auto hardness = hardness_of(set)) {
     const FullModelOptions full = o.full;
-    models.emplace_back("full", [hardness, full](const ContactParameters& c) {
+    models.emplace_back("full", [hardness = *hardness, full](const ContactParameters& c) {
       return from_full(solve_plastic(c, hardness, full));
     });
   }
@@ -56,6 +53,12 @@ std::vector<std::pair<std::string, Predictor>> models_for(const datasets::DataSe
 }
 
 }  // namespace
+
+std::optional<MicrohardnessParameters> hardness_of(const datasets::DataSet& set) {
+  if (set.c1_Pa && set.c2) return MicrohardnessParameters{*set.c1_Pa, *set.c2};
+  if (set.H_mic_Pa) return MicrohardnessParameters::constant(*set.H_mic_Pa);
+  return std::nullopt;
+}
 
 ContactParameters contact_of(const datasets::DataSet& set, double load_N) {
   ContactParameters c;

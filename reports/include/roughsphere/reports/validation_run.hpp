@@ -2,6 +2,7 @@
 // Runs data sets through the models: Hertz, the compact model, the full model (where the set
 // gives a microhardness) and Greenwood-Tripp (where it gives mu), point by point.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct ValidationOptions {
 
 /// The effective contact of a set at one load (Eq. 1 for E').
 ContactParameters contact_of(const datasets::DataSet& set, double load_N);
+
+/// The set's microhardness for the full plastic model: c1 and c2 when given, else a constant
+/// H_mic; nullopt when it gives neither.
+std::optional<MicrohardnessParameters> hardness_of(const datasets::DataSet& set);
 
 /// Summary of a set for the report's tables (alpha and tau ranges from Hertz at its loads).
 SetInfo describe_set(const datasets::DataSet& set, const std::string& file);
