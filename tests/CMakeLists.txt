@@ -51,3 +51,5 @@ roughsphere_add_test(test_cli_report SOURCES cli/test_cli_report.cpp cli/run_cli
 add_dependencies(test_cli_report roughsphere)
 roughsphere_add_test(test_cli_fit_hdf5 SOURCES cli/test_cli_fit_hdf5.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_fit_hdf5 roughsphere)
+roughsphere_add_test(test_cli_shipped_data SOURCES cli/test_cli_shipped_data.cpp cli/run_cli.cpp LIBS)
+add_dependencies(test_cli_shipped_data roughsphere)
