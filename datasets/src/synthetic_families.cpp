@@ -4,7 +4,7 @@
 // compliance for some specimens -- but none of their numbers: no public digitized copy of those
 // measurements exists, and these sets say they are synthetic.
 //
-// Together the loads, radii and roughnesses cover alpha from about 0.013 to 20 and a wide tau range
+// Together the loads, radii and roughnesses cover alpha from about 0.008 to 20 and tau from about 36 to 2000
 // (Hertz estimates with E' of the pair; `roughsphere datasets list` prints each set's range).
 // Loads are capped where the full plastic model leaves its validity: with c2 < 0 the pressure an
 // asperity layer can carry has a maximum (at lambda*), so a Hertz pressure approaching the
@@ -67,9 +67,9 @@ const std::vector<SyntheticFamily>& shipped_families() {
   static const std::vector<SyntheticFamily> families = [] {
     const Plate st = Plate::steel, cu = Plate::copper;
     return std::vector<SyntheticFamily>{
-        // Near-Hertz: smooth surfaces, heavy loads (alpha about 0.013 to 0.4).
+        // Near-Hertz: smooth surfaces, heavy loads (alpha about 0.008 to 0.4).
         family("ss-r2.5mm-s0.1um", st, 2.5, 0.1, 0.0230, {1, 2, 5, 10, 20}, false),
-        family("ss-r12.7mm-s0.12um", st, 12.7, 0.12, 0.0252, {20, 50, 100, 200, 500}, false),
+        family("ss-r25mm-s0.1um", st, 25.0, 0.1, 0.0230, {50, 100, 200, 500, 1000}, false),
         family("sc-r25mm-s0.2um", cu, 25.0, 0.2, 0.0329, {5, 10, 20, 50, 100}, false),
         // Transition (alpha about 0.06 to 8).
         family("ss-r6.35mm-s0.4um", st, 6.35, 0.4, 0.0472, {2, 5, 10, 20, 50, 100}, false),
@@ -80,7 +80,7 @@ const std::vector<SyntheticFamily>& shipped_families() {
         family("ss-r50mm-s8um", st, 50.0, 8.0, 0.224, {10, 20, 50, 100, 200, 500, 1000}, false),
         family("sc-r25mm-s6um", cu, 25.0, 6.0, 0.193, {3, 5, 10, 20, 50, 100, 200}, true),
         family("sc-r38mm-s10um", cu, 38.0, 10.0, 0.252, {10, 20, 50, 100, 200, 500}, false),
-        family("ss-r100mm-s0.5um", st, 100.0, 0.5, 0.0530, {0.5, 1, 2, 5, 10, 20, 50}, false),
+        family("ss-r100mm-s0.5um", st, 100.0, 0.5, 0.0530, {0.2, 0.5, 1, 2, 5, 10, 20, 50}, false),
         // Elastic asperities for comparison across asperity physics (Greenwood-Tripp).
         family("gt-mu4-ss-r12.7mm-s2um", st, 12.7, 2.0, 0.109, {1, 2, 5, 10, 20, 50, 100}, true,
                "greenwood-tripp", 4.0),

@@ -61,7 +61,10 @@ TEST_CASE("load_fit_points selects sets and names the missing one") {
   CHECK(a.sets == std::vector<std::string>{"A"});
   CHECK_THROWS_WITH(load_fit_points(csv, {"C"}), Contains("'C' is not a set") && Contains("A, B"));
   CHECK_THROWS_WITH(load_fit_points(dir.file("missing.csv"), {}), Contains("cannot open"));
-  CHECK_THROWS_WITH(load_fit_points(dir.file("d.h5"), {}), Contains("unknown format"));
+  CHECK_THROWS_WITH(load_fit_points(dir.file("d.xlsx"), {}), Contains("unknown format"));
+  CHECK_THROWS_WITH(load_fit_points(dir.file("missing.h5"), {}), Contains("cannot open"));
+  test::write_text(dir.file("fake.h5"), "not HDF5");
+  CHECK_THROWS_WITH(load_fit_points(dir.file("fake.h5"), {}), Contains("fake.h5"));
 }
 
 TEST_CASE("coefficients file: round trip, and checks that name the entry") {
