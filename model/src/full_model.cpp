@@ -214,6 +214,133 @@ Attempt newton(const InfluenceOperator& op, double R, const Scaled& law_p,
   return a;
 }
 
+// Second fallback, for contacts whose asperities are crushed into saturation (P close to the
+// law's maximum over most of the contact, dP/dY ~ 0 there, so the load hardly depends on u0 and
+// the joint Newton stalls): the outer root-find on u0 of the numerical notes. The load is a
+// monotone function of the approach u0; it is bracketed and the bracket shrunk by the Illinois
+// variant of regula falsi, each evaluation an inner Newton for w at fixed u0 (a monotone
+// problem, warm-started from the previous one).
+Attempt bracket_approach(const InfluenceOperator& op, double R, const Scaled& law_p,
+                         const Estimate& est, double sep_for_P0, double y_scale, int max_outer) {
+  const int n = static_cast<int>(op.x.size());
+  const double c = 8.0 * R / (pi * pi);
+  const double cl = 3.0 * R * R;
+  Eigen::VectorXd r2(n);
+  for (int i = 0; i < n; ++i) r2[i] = 0.5 * (R * op.x[i]) * (R * op.x[i]);
+  Eigen::VectorXd w(n), p(n), dp(n), Y(n), res(n), w_trial(n), res_trial(n);
+  {
+    Eigen::VectorXd pe(n);
+    for (int i = 0; i < n; ++i) {
+      const double xi = R * op.x[i] / est.a_L_ratio;
+      pe[i] = xi < 1.0 ? est.P0_ratio * std::pow(1.0 - xi * xi, est.gamma) : 0.0;
+    }
+    w = c * (op.G * pe);
+  }
+  Attempt a;
+  auto residual = [&](const Eigen::VectorXd& wv, double u, Eigen::VectorXd& out) {
+    Y = wv.array() - u + r2.array();
+    law_p(Y, p, dp);
+    out = wv - c * (op.G * p);
+  };
+  Eigen::MatrixXd J(n, n);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  // Load balance minus one at approach u (inner Newton on w; w keeps the last solution).
+  auto load_error = [&](double u, bool& ok) {
+    residual(w, u, res);
+    double norm2 = res.squaredNorm();
+    ok = false;
+    for (int it = 0; it < 60; ++it) {
+      ++a.iterations;
+      if (res.cwiseAbs().maxCoeff() <= 1e-13 * std::max(w.cwiseAbs().maxCoeff(), 1e-300)) {
+        ok = true;
+        break;
+      }
+      J.noalias() = -c * (op.G * dp.asDiagonal());
+      J.diagonal().array() += 1.0;
+      lu.compute(J);
+      const Eigen::VectorXd step = lu.solve(-res);
+      if (!step.allFinite()) break;
+      // No step limit here: without the load row, saturation (dP/dY = 0) only makes J = I.
+      double s = 1.0;
+      bool accepted = false;
+      for (int k = 0; k < 40 && !accepted; ++k, s *= 0.5) {
+        w_trial = w + s * step;
+        residual(w_trial, u, res_trial);
+        const double t2 = res_trial.squaredNorm();
+        if (std::isfinite(t2) && t2 <= (1.0 - 1e-4 * s) * norm2) {
+          w = w_trial;
+          res = res_trial;
+          norm2 = t2;
+          accepted = true;
+        }
+      }
+      if (!accepted) {
+        ok = res.cwiseAbs().maxCoeff() <= 1e-10 * std::max(w.cwiseAbs().maxCoeff(), 1e-300);
+        break;
+      }
+    }
+    residual(w, u, res);
+    return cl * op.load.dot(p) - 1.0;
+  };
+
+  bool ok = false;
+  double u_lo = w[0] - sep_for_P0, f_lo = load_error(u_lo, ok);
+  if (!ok) {
+    a.message = "the inner Newton at fixed approach did not converge";
+    return a;
+  }
+  // Bracket: step the approach by growing multiples of the roughness scale.
+  double u_hi = u_lo, f_hi = f_lo, step = 4.0 * y_scale;
+  for (int k = 0; k < 80 && (f_lo > 0.0) == (f_hi > 0.0); ++k, step *= 2.0) {
+    u_lo = u_hi;
+    f_lo = f_hi;
+    u_hi = f_lo < 0.0 ? u_hi + step : u_hi - step;  // more approach, more load
+    f_hi = load_error(u_hi, ok);
+    if (!ok) {
+      a.message = "the inner Newton at fixed approach did not converge";
+      return a;
+    }
+  }
+  if ((f_lo > 0.0) == (f_hi > 0.0)) {
+    a.message = "the load could not be bracketed in the approach u0";
+    return a;
+  }
+  int side = 0;
+  double u = u_hi, f = f_hi;
+  for (int k = 0; k < max_outer; ++k) {
+    if (std::abs(f) <= 1e-12) {
+      a.converged = true;
+      break;
+    }
+    if (std::abs(u_hi - u_lo) <= 1e-15 * std::max(std::abs(u_hi), std::abs(u_lo))) break;
+    u = (u_lo * f_hi - u_hi * f_lo) / (f_hi - f_lo);
+    f = load_error(u, ok);
+    if (!ok) {
+      a.message = "the inner Newton at fixed approach did not converge";
+      return a;
+    }
+    if ((f > 0.0) == (f_hi > 0.0)) {
+      u_hi = u;
+      f_hi = f;
+      if (side == 1) f_lo *= 0.5;  // Illinois: halve the stale end
+      side = 1;
+    } else {
+      u_lo = u;
+      f_lo = f;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    }
+  }
+  if (!a.converged && std::abs(f) <= 1e-10) a.converged = true;
+  if (!a.converged) a.message = "the outer root-find on the approach u0 did not balance the load";
+  a.w = w;
+  a.Y = Y;
+  a.p = p;
+  a.u0 = u;
+  a.load_residual = std::abs(f);
+  return a;
+}
+
 std::string format(const char* what, double v) {
   std::ostringstream o;
   o.precision(4);
@@ -291,6 +418,15 @@ FullModelResult solve_full_model(const ContactParameters& contact, const Asperit
       a = newton(*op, R, law_p, est, 4 * options.max_iterations, nullptr, 0.0, sep_for_P0,
                  4.0 * contact.sigma_m / kH);
       out.diagnostics.iterations += a.iterations;
+    }
+    if (!a.converged) {
+      const Attempt b = bracket_approach(*op, R, law_p, est, sep_for_P0, contact.sigma_m / kH,
+                                         4 * options.max_iterations);
+      out.diagnostics.iterations += b.iterations;
+      if (b.converged)
+        a = b;
+      else
+        a.message += "; then the outer root-find on u0: " + b.message;
     }
     if (!a.converged) break;
     const double edge_ratio = a.p[N] / a.p[0];
