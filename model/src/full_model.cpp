@@ -369,6 +369,9 @@ FullModelResult solve_full_model(const ContactParameters& contact, const Asperit
   require_in_range("tolerance", options.tolerance, "", 1e-6, 0.1);
   if (options.intervals != 0) require_in_range("intervals", options.intervals, "", 8, 20000);
   require_in_range("edge_pressure_limit", options.edge_pressure_limit, "", 1e-14, 1e-2);
+  require_in_range("max_iterations", options.max_iterations, "", 1, 100000);
+  require_in_range("cluster_concentration", options.cluster_concentration, "", 0.0, 1e4);
+  require_in_range("cluster_width", options.cluster_width, "", 0.0, 1.0);
 
   FullModelResult out;
   out.hertz = hertz_unchecked(contact.rho_m, contact.Eprime_Pa, contact.load_N);
@@ -471,7 +474,11 @@ FullModelResult solve_full_model(const ContactParameters& contact, const Asperit
   out.kappa_m = out.a_L_m * out.a_L_m / (2.0 * contact.rho_m) + out.omega_b_edge_m;
   out.kappa_ratio = out.kappa_m / kH;
 
-  // Status, most serious first.
+  // Status, most serious first. Why a converged solution below lambda* proves the contact
+  // outside validity (rather than a bad start): with the law continued monotonically below
+  // lambda*, the discrete problem is monotone (P non-increasing in Y, the half-space operator
+  // positive), so its solution is unique; any solution of the physical law with lambda >= lambda*
+  // everywhere would also solve the continued problem, hence there is none.
   const double values[] = {out.P0_Pa, out.P0_ratio, out.a_L_m, out.gamma, out.omega_b_center_m,
                            out.omega_b_edge_m, out.kappa_m, out.u0_m, d.load_residual};
   const bool finite = std::all_of(std::begin(values), std::end(values),
