@@ -476,9 +476,11 @@ FullModelResult solve_full_model(const ContactParameters& contact, const Asperit
 
   // Status, most serious first. Why a converged solution below lambda* proves the contact
   // outside validity (rather than a bad start): with the law continued monotonically below
-  // lambda*, the discrete problem is monotone (P non-increasing in Y, the half-space operator
-  // positive), so its solution is unique; any solution of the physical law with lambda >= lambda*
-  // everywhere would also solve the continued problem, hence there is none.
+  // lambda*, P is non-increasing in Y and the half-space operator G is symmetric positive
+  // definite on the contact plane, so two solutions at the same load would give
+  // 0 <= <dP, G dP> = <dP, dY> <= 0 (the load fixes <dP, 1> = 0): the (continuous) solution is
+  // unique. Any solution of the physical law with lambda >= lambda* everywhere would also solve
+  // the continued problem, hence there is none.
   const double values[] = {out.P0_Pa, out.P0_ratio, out.a_L_m, out.gamma, out.omega_b_center_m,
                            out.omega_b_edge_m, out.kappa_m, out.u0_m, d.load_residual};
   const bool finite = std::all_of(std::begin(values), std::end(values),
