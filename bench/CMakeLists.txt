@@ -13,3 +13,7 @@ endfunction()
 roughsphere_add_benchmark(bench_full_model bench_full_model.cpp)
 # Speed against error over grid sizes; --benchmark_format=csv gives the table for the reports.
 roughsphere_add_benchmark(speed_vs_error speed_vs_error.cpp)
+
+# The compact model's evaluation and one Eq. 19 quadrature.
+roughsphere_add_benchmark(bench_compact bench_compact.cpp)
+
