@@ -59,19 +59,31 @@ struct Scaled {
 
 struct Estimate {
   double P0_ratio, a_L_ratio, gamma;
+  double P0_start;  ///< the centre pressure the iteration starts from (further from saturation)
 };
 
-// Compact-model estimate (Eqs. 17, 18, 13), capped by what the law can carry.
+// Compact-model estimate (Eqs. 17, 18, 13), capped by what the law can carry. When Eq. 17 asks
+// for more than the asperities can carry (max_p), they saturate and the profile flattens towards
+// a punch at max_p: the exponent is lowered with the square of the cap ratio, and the radius
+// follows from the load balance of the profile P0 (1 - xi^2)^gamma, 3 P0' a'^2 / (2 (1 + gamma)) = 1.
+// Only the grid's cluster and the starting point depend on this estimate.
 Estimate estimate(double alpha, double tau, double max_p) {
   const CorrelationCoefficients c;
   Estimate e;
-  e.P0_ratio = correlation::p0_ratio_eq17(alpha, tau, c.eq17);
-  e.a_L_ratio = correlation::a_L_ratio_eq18(e.P0_ratio, c.eq18, c.eq18_branch_point);
-  e.gamma = std::max(0.3, correlation::gamma_eq13(e.P0_ratio, e.a_L_ratio));
-  const double cap = 0.8 * max_p;
-  if (e.P0_ratio > cap) e.P0_ratio = cap;
-  // load balance of the profile P0 (1 - xi^2)^gamma: 3 P0' a'^2 / (2 (1 + gamma)) = 1
+  const double P17 = correlation::p0_ratio_eq17(alpha, tau, c.eq17);
+  const double a18 = correlation::a_L_ratio_eq18(P17, c.eq18, c.eq18_branch_point);
+  e.gamma = std::max(0.3, correlation::gamma_eq13(P17, a18));
+  e.P0_ratio = P17;
+  const double cap = 0.95 * max_p;
+  if (P17 > cap) {
+    const double ratio = cap / P17;
+    e.P0_ratio = cap;
+    e.gamma = std::max(0.02, e.gamma * ratio * ratio);
+  }
   e.a_L_ratio = std::sqrt(2.0 * (1.0 + e.gamma) / (3.0 * e.P0_ratio));
+  // Starting closer to saturation than 0.8 max_p leaves the Newton iteration with dP/dY ~ 0
+  // over most nodes (and, for c2 < 0, next to the softening point).
+  e.P0_start = std::min(e.P0_ratio, 0.8 * max_p);
   return e;
 }
 
@@ -120,7 +132,7 @@ Attempt newton(const InfluenceOperator& op, double R, const Scaled& law_p,
     Eigen::VectorXd pe(n);
     for (int i = 0; i < n; ++i) {
       const double xi = R * op.x[i] / est.a_L_ratio;
-      pe[i] = xi < 1.0 ? est.P0_ratio * std::pow(1.0 - xi * xi, est.gamma) : 0.0;
+      pe[i] = xi < 1.0 ? est.P0_start * std::pow(1.0 - xi * xi, est.gamma) : 0.0;
     }
     w = c * (op.G * pe);
     u0 = w[0] - sep_for_P0;
@@ -232,7 +244,7 @@ Attempt bracket_approach(const InfluenceOperator& op, double R, const Scaled& la
     Eigen::VectorXd pe(n);
     for (int i = 0; i < n; ++i) {
       const double xi = R * op.x[i] / est.a_L_ratio;
-      pe[i] = xi < 1.0 ? est.P0_ratio * std::pow(1.0 - xi * xi, est.gamma) : 0.0;
+      pe[i] = xi < 1.0 ? est.P0_start * std::pow(1.0 - xi * xi, est.gamma) : 0.0;
     }
     w = c * (op.G * pe);
   }
@@ -249,7 +261,7 @@ Attempt bracket_approach(const InfluenceOperator& op, double R, const Scaled& la
     residual(w, u, res);
     double norm2 = res.squaredNorm();
     ok = false;
-    for (int it = 0; it < 60; ++it) {
+    for (int it = 0; it < 300; ++it) {
       ++a.iterations;
       if (res.cwiseAbs().maxCoeff() <= 1e-13 * std::max(w.cwiseAbs().maxCoeff(), 1e-300)) {
         ok = true;
@@ -341,6 +353,55 @@ Attempt bracket_approach(const InfluenceOperator& op, double R, const Scaled& la
   return a;
 }
 
+// The scalar results of an attempt, in Hertz units: P0', a_L' (the 1 % point), w_b'(a_L) and
+// kappa' (Eq. 23). P is monotone in Y, so the 1 % point is where Y reaches the separation
+// carrying 0.01 P0; Y is smooth (unlike P), so it is interpolated (cubic) between nodes and the
+// crossing found by bisection.
+struct Measured {
+  double P0_ratio = 0.0, a_L_ratio = 0.0, omega_edge = 0.0, kappa_ratio = 0.0;
+  bool found_edge = false;  ///< P fell below 0.01 P0 on the domain
+};
+
+Measured measure(const Attempt& a, const InfluenceOperator& op, double R, const AsperityLaw& law,
+                 double sigma_m, double kH, double P0H) {
+  Measured m;
+  const int n = static_cast<int>(op.x.size());
+  m.P0_ratio = a.p[0];
+  int i1 = -1;
+  for (int i = 1; i < n; ++i)
+    if (a.p[i] < 0.01 * a.p[0]) {
+      i1 = i;
+      break;
+    }
+  double xL = 1.0;
+  if (i1 > 0 && a.p[0] > 0) {
+    const double Yt = law.separation_for_pressure(0.01 * a.p[0] * P0H, sigma_m) / kH;
+    double lo = op.x[i1 - 1], hi = op.x[i1];
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (interpolate(op.x, a.Y, i1, mid) < Yt ? lo : hi) = mid;
+    }
+    xL = 0.5 * (lo + hi);
+    m.found_edge = true;
+  }
+  m.a_L_ratio = xL * R;
+  m.omega_edge = interpolate(op.x, a.w, i1 > 0 ? i1 : n - 1, xL);
+  m.kappa_ratio = 0.5 * m.a_L_ratio * m.a_L_ratio + m.omega_edge;  // Eq. 23 / kappa_H
+  return m;
+}
+
+// w on the nodes of another grid over the same domain, by the cubic interpolation above.
+Eigen::VectorXd transfer(const std::vector<double>& from, const Eigen::VectorXd& w,
+                         const std::vector<double>& to) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(to.size()));
+  std::size_t i = 1;
+  for (std::size_t j = 0; j < to.size(); ++j) {
+    while (i + 1 < from.size() && from[i] < to[j]) ++i;
+    out[static_cast<Eigen::Index>(j)] = interpolate(from, w, static_cast<int>(i), to[j]);
+  }
+  return out;
+}
+
 std::string format(const char* what, double v) {
   std::ostringstream o;
   o.precision(4);
@@ -353,10 +414,10 @@ std::string format(const char* what, double v) {
 int full_model_intervals(double tolerance, double alpha) {
   require_in_range("tolerance", tolerance, "", 1e-6, 0.1);
   // Second-order convergence, calibrated by the convergence table in
-  // tests/model/test_full_solver.cpp: about 42 intervals give 1e-3 (worst of P0', a_L', kappa'
+  // tests/model/test_full_solver.cpp: about 52 intervals give 1e-3 (worst of P0', a_L', kappa'
   // over alpha 1e-2..30). Near the Hertz limit the 1 % radius sits in an edge band narrowing
   // like alpha^(2/3), which needs 1.6 times more.
-  const double base = alpha < 3e-3 ? 67.0 : 42.0;
+  const double base = alpha < 3e-3 ? 67.0 : 52.0;
   const double n = base * std::pow(1e-3 / tolerance, 0.5);
   return static_cast<int>(std::clamp(std::ceil(n), 16.0, 4000.0));
 }
@@ -391,7 +452,7 @@ FullModelResult solve_full_model(const ContactParameters& contact, const Asperit
   }
   const Estimate est = estimate(alpha, tau, max_p);
   const double sep_for_P0 =
-      law.separation_for_pressure(est.P0_ratio * P0H, contact.sigma_m) / kH;
+      law.separation_for_pressure(est.P0_start * P0H, contact.sigma_m) / kH;
 
   const int N = options.intervals ? options.intervals : full_model_intervals(options.tolerance, alpha);
   // Domain: beyond the estimated edge the separation must grow by several sigma before P falls
@@ -405,6 +466,29 @@ FullModelResult solve_full_model(const ContactParameters& contact, const Asperit
   Attempt a;
   std::shared_ptr<const InfluenceOperator> op;
   double R = 0.0;
+  // Newton, then Newton with each step limited to a few sigma of separation change (slower, but
+  // it cannot be thrown into saturation, where dP/dY = 0 and J is singular), then the outer
+  // root-find on u0.
+  auto solve_chain = [&](const InfluenceOperator& grid, double radius, const Eigen::VectorXd* w0,
+                         double u0) {
+    Attempt t = newton(grid, radius, law_p, est, options.max_iterations, w0, u0, sep_for_P0, HUGE_VAL);
+    out.diagnostics.iterations += t.iterations;
+    if (!t.converged) {
+      t = newton(grid, radius, law_p, est, 4 * options.max_iterations, w0, u0, sep_for_P0,
+                 4.0 * contact.sigma_m / kH);
+      out.diagnostics.iterations += t.iterations;
+    }
+    if (!t.converged) {
+      const Attempt b = bracket_approach(grid, radius, law_p, est, sep_for_P0, contact.sigma_m / kH,
+                                         4 * options.max_iterations);
+      out.diagnostics.iterations += b.iterations;
+      if (b.converged)
+        t = b;
+      else
+        t.message += "; then the outer root-find on u0: " + b.message;
+    }
+    return t;
+  };
   for (;; ++shape) {
     RadialGridSpec spec;
     spec.intervals = N;
@@ -413,63 +497,69 @@ FullModelResult solve_full_model(const ContactParameters& contact, const Asperit
     spec.concentration = options.cluster_concentration;
     op = cached_influence_operator(spec);
     R = est.a_L_ratio / spec.edge;
-    a = newton(*op, R, law_p, est, options.max_iterations, nullptr, 0.0, sep_for_P0, HUGE_VAL);
-    out.diagnostics.iterations += a.iterations;
-    if (!a.converged) {
-      // Fallback: the same Newton with each step limited to a few sigma of separation change
-      // (slower, but it cannot be thrown into saturation, where dP/dY = 0 and J is singular).
-      a = newton(*op, R, law_p, est, 4 * options.max_iterations, nullptr, 0.0, sep_for_P0,
-                 4.0 * contact.sigma_m / kH);
-      out.diagnostics.iterations += a.iterations;
-    }
-    if (!a.converged) {
-      const Attempt b = bracket_approach(*op, R, law_p, est, sep_for_P0, contact.sigma_m / kH,
-                                         4 * options.max_iterations);
-      out.diagnostics.iterations += b.iterations;
-      if (b.converged)
-        a = b;
-      else
-        a.message += "; then the outer root-find on u0: " + b.message;
-    }
+    a = solve_chain(*op, R, nullptr, 0.0);
     if (!a.converged) break;
     const double edge_ratio = a.p[N] / a.p[0];
     if (edge_ratio <= options.edge_pressure_limit || shape + 1 >= n_edge_fractions) break;
     ++out.diagnostics.domain_enlargements;
   }
 
-  const int n = N + 1;
+  // A-posteriori refinement where the asperities are crushed into saturation (lambda < -3 at
+  // the centre: P within 1e-5 of its maximum over much of the contact). The pressure then drops
+  // from the hardness to zero over a band far narrower than any a-priori grid resolves, so the
+  // grid is doubled (warm-started from the interpolated solution) until P0', a_L' and kappa'
+  // change by less than the tolerance.
+  bool accuracy_met = true;
+  double accuracy_estimate = 0.0;
+  std::string refine_failure;
+  if (a.converged && options.intervals == 0 && a.Y.minCoeff() * lambda_scale < -3.0 &&
+      !(a.Y.minCoeff() * lambda_scale < out.diagnostics.lambda_star)) {
+    accuracy_met = false;
+    Measured m = measure(a, *op, R, law, contact.sigma_m, kH, P0H);
+    for (int k = 0; k < 4 && !accuracy_met; ++k) {
+      RadialGridSpec spec = op->spec;
+      spec.intervals *= 2;
+      if (spec.intervals > 4000) break;
+      auto op2 = cached_influence_operator(spec);
+      const Eigen::VectorXd w2 = transfer(op->x, a.w, op2->x);
+      Attempt a2 = solve_chain(*op2, R, &w2, a.u0);
+      if (!a2.converged) {
+        refine_failure = "the solve on the refined grid of " + std::to_string(spec.intervals + 1) +
+                         " nodes failed: " + a2.message;
+        break;
+      }
+      const Measured m2 = measure(a2, *op2, R, law, contact.sigma_m, kH, P0H);
+      accuracy_estimate = std::max({std::abs(m2.P0_ratio / m.P0_ratio - 1),
+                                    std::abs(m2.a_L_ratio / m.a_L_ratio - 1),
+                                    std::abs(m2.kappa_ratio / m.kappa_ratio - 1)});
+      a = std::move(a2);
+      op = std::move(op2);
+      m = m2;
+      // A quarter of the tolerance: convergence here is erratic (the edge band falls between
+      // nodes), and the change between two grids underestimates the error.
+      accuracy_met = accuracy_estimate <= 0.25 * options.tolerance;
+    }
+  }
+
+  const int n = static_cast<int>(op->x.size());
+  const int N_final = n - 1;
   auto& d = out.diagnostics;
   d.nodes = n;
   d.domain_radius_m = R * out.hertz.a_H_m;
   d.load_residual = a.load_residual;
   d.min_lambda = a.Y.minCoeff() * lambda_scale;
-  d.edge_pressure_ratio = a.p[0] > 0 ? a.p[N] / a.p[0] : HUGE_VAL;
+  d.edge_pressure_ratio = a.p[0] > 0 ? a.p[N_final] / a.p[0] : HUGE_VAL;
 
   // Results (computed also for failed solves, for diagnosis; only a converged one is usable).
-  out.P0_ratio = a.p[0];
-  out.P0_Pa = a.p[0] * P0H;
+  const Measured m = measure(a, *op, R, law, contact.sigma_m, kH, P0H);
+  const int i1 = m.found_edge ? 1 : -1;
+  out.P0_ratio = m.P0_ratio;
+  out.P0_Pa = m.P0_ratio * P0H;
   out.u0_m = a.u0 * kH;
   out.omega_b_center_m = a.w[0] * kH;
-  // a_L: P is monotone in Y, so the 1 % point is where Y reaches the separation carrying
-  // 0.01 P0; Y is smooth (unlike P), so it is interpolated (cubic) between nodes and the
-  // crossing found by bisection.
-  int i1 = -1;
-  for (int i = 1; i < n; ++i)
-    if (a.p[i] < 0.01 * a.p[0]) { i1 = i; break; }
-  double xL = 1.0;
-  if (i1 > 0 && a.p[0] > 0) {
-    const double Yt = law.separation_for_pressure(0.01 * out.P0_Pa, contact.sigma_m) / kH;
-    double lo = op->x[i1 - 1], hi = op->x[i1];
-    for (int k = 0; k < 60; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (interpolate(op->x, a.Y, i1, mid) < Yt ? lo : hi) = mid;
-    }
-    xL = 0.5 * (lo + hi);
-  }
-  out.a_L_ratio = xL * R;
+  out.a_L_ratio = m.a_L_ratio;
   out.a_L_m = out.a_L_ratio * out.hertz.a_H_m;
-  const int iw = i1 > 0 ? i1 : N;
-  out.omega_b_edge_m = interpolate(op->x, a.w, iw, xL) * kH;
+  out.omega_b_edge_m = m.omega_edge * kH;
   out.gamma = correlation::gamma_eq13(out.P0_ratio, out.a_L_ratio);
   out.kappa_m = out.a_L_m * out.a_L_m / (2.0 * contact.rho_m) + out.omega_b_edge_m;
   out.kappa_ratio = out.kappa_m / kH;
@@ -507,6 +597,14 @@ FullModelResult solve_full_model(const ContactParameters& contact, const Asperit
   } else if (i1 < 0) {
     out.report.status = Status::not_converged;
     out.report.message = "the pressure never falls below 0.01 P0 on the domain";
+  } else if (!accuracy_met) {
+    out.report.status = Status::not_converged;
+    out.report.message =
+        refine_failure.empty()
+            ? format("saturated asperities: after refining to ", d.nodes) +
+                  format(" nodes, P0', a_L', kappa' still changed by ", accuracy_estimate) +
+                  format(" (more than a quarter of the tolerance ", options.tolerance) + ")"
+            : "saturated asperities: " + refine_failure;
   }
 
   if (options.profiles) {
