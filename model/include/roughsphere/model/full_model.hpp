@@ -9,7 +9,16 @@
 //  * Newton on all of them at once (Jacobian [I - c G diag(dP/dY), ...; load row]) with a
 //    backtracking line search on the residual 2-norm, started from the compact model's estimate;
 //  * an outer check that the pressure left at the domain edge is below 1e-6 P0 (the domain is
-//    enlarged otherwise), and a validity check against the law's softening point lambda*.
+//    enlarged otherwise), and a validity check against the law's softening point lambda*;
+//  * fallbacks when Newton fails: a step-limited Newton, then an outer root-find on u0 with an
+//    inner Newton at fixed u0 (for asperities crushed into saturation, P ~ H_mic).
+// Accuracy: second order in the grid; the default tolerance 1e-3 gives P0', a_L', kappa' within
+// 0.1 % of the grid-converged solution for alpha 1e-4..1e3 (tests/model/test_full_solver.cpp).
+// In the saturated plastic regime (lambda < -3 at the centre) the grid is refined a posteriori
+// until two grids agree to a quarter of the tolerance; there convergence is erratic and the
+// error against a 600-interval grid was up to about 0.2 %.
+// Speed: about 50-70 us per solve at the default tolerance (the grid operator is built once per
+// grid shape and cached; the first solve on a new shape pays a few milliseconds).
 #include <string>
 #include <vector>
 
