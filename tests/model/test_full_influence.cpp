@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "roughsphere/model/bulk_deformation.hpp"
 #include "roughsphere/model/constants.hpp"
 #include "roughsphere/model/influence_operator.hpp"
 
@@ -96,4 +97,35 @@ TEST_CASE("cached operators are shared, built once and safe across threads", "[f
   for (int t = 1; t < 4; ++t) CHECK(got[t].get() == got[0].get());
   const InfluenceOperator fresh = build_influence_operator(spec);
   CHECK((fresh.G - got[0]->G).cwiseAbs().maxCoeff() == 0.0);
+}
+
+TEST_CASE("smooth profile: second-order convergence against the Eq. 19 quadrature",
+          "[full][influence]") {
+  // P = P0 (1 - xi^2)^gamma on the disk, gamma = 2.5 (smooth enough that piecewise-linear
+  // interpolation is the only error): in units pi E' / (4 P0 a) the operator row sums G p must
+  // equal Eq. 19's w_b'(xi), computed independently by tanh-sinh (bulk_deformation.hpp, 1e-12).
+  // (The Hertz profile above converges erratically: its square-root edge falls at a different
+  // place inside a panel on every grid.)
+  std::printf("\nEq. 19 profile gamma = 2.5 through the discrete operator:\n  %6s %12s %6s\n", "N",
+              "max|err|", "rate");
+  double previous = 0.0;
+  for (int N : {16, 32, 64, 128}) {
+    RadialGridSpec spec;
+    spec.intervals = N;
+    spec.edge = 1.0;
+    spec.width = 0.2;
+    spec.concentration = 1.0;
+    const InfluenceOperator op = build_influence_operator(spec);
+    Eigen::VectorXd p(N + 1);
+    for (int i = 0; i <= N; ++i) p[i] = std::pow(1.0 - op.x[i] * op.x[i], 2.5);
+    const Eigen::VectorXd w = op.G * p;
+    double err = 0.0;
+    for (int i = 0; i <= N; ++i)
+      err = std::max(err, std::abs(w[i] - bulk_deformation_ratio_eq19(op.x[i], 2.5).value));
+    const double rate = previous > 0.0 ? std::log2(previous / err) : 0.0;
+    std::printf("  %6d %12.3e %6.2f\n", N, err, rate);
+    if (previous > 0.0) CHECK(rate > 1.8);
+    previous = err;
+  }
+  CHECK(previous < 1e-4);
 }
