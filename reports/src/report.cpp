@@ -151,6 +151,7 @@ void write_report(const Report& report, const std::string& out_dir, bool force) 
     write("summary.json", summary_json(report.data).dump(2) + "\n");
     write("summary.md", summary_markdown(report.data));
     write("gates.junit.xml", junit_xml(report.data));
+    if (!report.data.envelope.points.empty()) write("envelope.csv", envelope_csv(report.data.envelope));
     fs::permissions(temporary, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                                    fs::perms::others_read | fs::perms::others_exec);
     if (fs::exists(target)) {

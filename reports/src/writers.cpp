@@ -122,6 +122,14 @@ std::string summary_markdown(const ReportData& r) {
   return md;
 }
 
+std::string envelope_csv(const Envelope& e) {
+  std::string csv = "# " + e.source + "\n# " + e.claim + "\nalpha,tau,P0_ratio_error,a_L_ratio_error,full_converged\n";
+  for (const EnvelopePoint& p : e.points)
+    csv += p.full_converged ? fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},1\n", p.alpha, p.tau, p.P0_error, p.a_L_error)
+                            : fmt::format("{:.17g},{:.17g},,,0\n", p.alpha, p.tau);
+  return csv;
+}
+
 std::string junit_xml(const ReportData& r) {
   std::size_t failures = 0;
   for (const GateOutcome& g : r.gates) failures += g.passed ? 0 : 1;

@@ -29,7 +29,7 @@ TEST_CASE("the shipped data sets pass every accuracy gate (the CI gate)") {
   const auto run = run_cli("report --no-speed --out " + (dir / "out").string());
   INFO(run.out << run.err);
   CHECK(run.exit_code == 0);
-  for (const char* f : {"index.html", "summary.json", "summary.md", "gates.junit.xml"})
+  for (const char* f : {"index.html", "summary.json", "summary.md", "gates.junit.xml", "envelope.csv"})
     CHECK(fs::is_regular_file(dir / "out" / f));
   const auto summary = read_json(dir / "out" / "summary.json");
   CHECK(summary["all_gates_passed"] == true);

@@ -39,7 +39,8 @@ struct Report {
 /// Computes everything; throws ReportInputError on bad input files.
 Report build_report(const ReportRequest& request);
 
-/// Writes index.html, summary.json, summary.md and gates.junit.xml into `out_dir`: first into a
+/// Writes index.html, summary.json, summary.md, gates.junit.xml and (with a sweep) envelope.csv
+/// into `out_dir`: first into a
 /// fresh temporary folder beside it, then swapped into place, so an interrupted run leaves any
 /// earlier report whole. An existing non-empty `out_dir` is replaced only with `force`.
 void write_report(const Report& report, const std::string& out_dir, bool force);
