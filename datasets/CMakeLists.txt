@@ -12,6 +12,7 @@ add_library(roughsphere_datasets
   src/dataset.cpp
   src/atomic_file.cpp
   src/hdf5_io.cpp
+  src/isolated_read.cpp
   src/store.cpp
   src/sweep_table.cpp
   src/number_format.cpp

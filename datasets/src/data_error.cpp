@@ -10,6 +10,9 @@ std::string located(const std::string& file, std::size_t line, const std::string
 }  // namespace
 
 DataError::DataError(std::string file, std::size_t line, const std::string& message)
-    : std::runtime_error(located(file, line, message)), file_(std::move(file)), line_(line) {}
+    : std::runtime_error(located(file, line, message)),
+      file_(std::move(file)),
+      line_(line),
+      detail_(message) {}
 
 }  // namespace roughsphere::datasets

@@ -1,7 +1,6 @@
 #include "hdf5_io.hpp"
 
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 
 #include "roughsphere/datasets/data_error.hpp"
@@ -87,18 +86,25 @@ void fail(const Where& where, const std::string& message) {
   throw DataError(where.file, 0, where.object.empty() ? message : where.object + ": " + message);
 }
 
-H5::H5File open_for_reading(const std::string& file) {
+H5::H5File open_image(const std::string& file, const std::string& bytes) {
   silence_hdf5();
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw DataError(file, 0, "no such file");
-  if (!fs::is_regular_file(file, ec)) throw DataError(file, 0, "not a regular file");
-  const htri_t is_hdf5 = H5Fis_hdf5(file.c_str());
-  if (is_hdf5 <= 0)
+  // The superblock signature sits at offset 0, or 512, 1024, 2048, ... after a user block.
+  static const std::string signature("\x89HDF\r\n\x1a\n", 8);
+  bool found = false;
+  for (std::size_t offset = 0; offset + signature.size() <= bytes.size() && !found;
+       offset = offset == 0 ? 512 : 2 * offset)
+    found = bytes.compare(offset, signature.size(), signature) == 0;
+  if (!found)
     throw DataError(file, 0, "not an HDF5 file (no HDF5 signature: empty, truncated at the start, "
                              "or another format)");
   try {
-    return H5::H5File(file, H5F_ACC_RDONLY);
+    H5::FileAccPropList fapl;
+    // The core (memory) driver on a copy of the bytes, without a backing file.
+    H5Pset_fapl_core(fapl.getId(), 1 << 16, false);
+    H5Pset_file_image(fapl.getId(), const_cast<char*>(bytes.data()), bytes.size());
+    // The core driver refuses a name that exists on disk; under /dev/null no path can exist.
+    return H5::H5File("/dev/null/roughsphere-memory-image.h5", H5F_ACC_RDONLY,
+                      H5::FileCreatPropList::DEFAULT, fapl);
   } catch (const H5::Exception& e) {
     throw DataError(file, 0, "cannot open as HDF5 (corrupt or truncated?): " + hdf5_message(e));
   }

@@ -16,8 +16,9 @@ void silence_hdf5();
 /// The most useful line of an HDF5 exception ("H5Fopen failed: truncated file ...").
 std::string hdf5_message(const H5::Exception& e);
 
-/// Opens an existing file read-only after checking that it exists and is HDF5. Throws DataError.
-H5::H5File open_for_reading(const std::string& file);
+/// Opens a file's bytes (read earlier with read_file_bytes) read-only as an in-memory image, after
+/// checking the HDF5 signature. Throws DataError naming `file`.
+H5::H5File open_image(const std::string& file, const std::string& bytes);
 
 /// Creates (truncates) a file for writing; the caller writes to a temporary path.
 H5::H5File create_for_writing(const std::string& file);

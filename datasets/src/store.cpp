@@ -4,6 +4,7 @@
 #include <set>
 
 #include "hdf5_io.hpp"
+#include "isolated_read.hpp"
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/number_format.hpp"
 #include "roughsphere/units/units.hpp"
@@ -147,12 +148,12 @@ const DataSet* DataFile::find(std::string_view name) const {
   return nullptr;
 }
 
-DataFile read_data_file(const std::filesystem::path& path) {
-  const std::string file = path.string();
+namespace {
+DataFile parse_data_file(const std::string& file, const std::string& bytes) {
   DataFile out;
   out.path = file;
   try {
-    const H5::H5File f = detail::open_for_reading(file);
+    const H5::H5File f = detail::open_image(file, bytes);
     const Where root{file, "root group"};
     const std::string schema = detail::read_string_attribute(f, "schema", root);
     if (schema != dataset_schema)
@@ -175,6 +176,17 @@ DataFile read_data_file(const std::filesystem::path& path) {
                                  detail::hdf5_message(e));
   }
   return out;
+}
+}  // namespace
+
+DataFile read_data_file(const std::filesystem::path& path, const ReadOptions& options) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw DataError(file, 0, "no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw DataError(file, 0, "not a regular file");
+  const std::string bytes = detail::read_file_bytes(file);
+  detail::probe_in_child(file, [&] { parse_data_file(file, bytes); }, options);
+  return parse_data_file(file, bytes);
 }
 
 void write_data_file(const std::filesystem::path& path, const std::vector<DataSet>& sets,

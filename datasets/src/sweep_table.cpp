@@ -4,6 +4,7 @@
 #include <set>
 
 #include "hdf5_io.hpp"
+#include "isolated_read.hpp"
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/dataset.hpp"
 #include "roughsphere/units/units.hpp"
@@ -99,11 +100,11 @@ void throw_if_invalid(const SweepTable& t, const std::string& file) {
 }
 }  // namespace
 
-SweepTable read_sweep_table(const std::filesystem::path& path) {
-  const std::string file = path.string();
+namespace {
+SweepTable parse_sweep_table(const std::string& file, const std::string& bytes) {
   SweepTable t;
   try {
-    const H5::H5File f = detail::open_for_reading(file);
+    const H5::H5File f = detail::open_image(file, bytes);
     const Where root{file, "root group"};
     const std::string schema = detail::read_string_attribute(f, "schema", root);
     if (schema != sweep_schema)
@@ -134,6 +135,17 @@ SweepTable read_sweep_table(const std::filesystem::path& path) {
   }
   throw_if_invalid(t, file);
   return t;
+}
+}  // namespace
+
+SweepTable read_sweep_table(const std::filesystem::path& path, const ReadOptions& options) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw DataError(file, 0, "no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw DataError(file, 0, "not a regular file");
+  const std::string bytes = detail::read_file_bytes(file);
+  detail::probe_in_child(file, [&] { parse_sweep_table(file, bytes); }, options);
+  return parse_sweep_table(file, bytes);
 }
 
 void write_sweep_table(const std::filesystem::path& path, const SweepTable& t, Overwrite overwrite) {

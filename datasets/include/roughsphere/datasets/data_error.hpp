@@ -14,10 +14,13 @@ class DataError : public std::runtime_error {
 
   const std::string& file() const noexcept { return file_; }
   std::size_t line() const noexcept { return line_; }
+  /// The message without the "file:line: " prefix.
+  const std::string& detail() const noexcept { return detail_; }
 
  private:
   std::string file_;
   std::size_t line_;
+  std::string detail_;
 };
 
 }  // namespace roughsphere::datasets

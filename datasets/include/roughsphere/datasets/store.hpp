@@ -8,6 +8,7 @@
 
 #include "roughsphere/datasets/atomic_file.hpp"
 #include "roughsphere/datasets/dataset.hpp"
+#include "roughsphere/datasets/read_options.hpp"
 
 namespace roughsphere::datasets {
 
@@ -28,8 +29,9 @@ struct DataFile {
 /// Reads and validates every set of a file (schema: root attributes, required group attributes,
 /// no unknown attributes or members, known units converted to SI, `validation_errors` empty).
 /// Throws DataError naming the file (and group) on a missing, corrupt, truncated or invalid file;
-/// never crashes on a bad file.
-DataFile read_data_file(const std::filesystem::path& path);
+/// never crashes on a bad file (the HDF5 library's own crashes are contained in a child process,
+/// see read_options.hpp).
+DataFile read_data_file(const std::filesystem::path& path, const ReadOptions& options = {});
 
 /// Validates every set (and that names are unique), then writes them atomically: a temporary file
 /// renamed into place; an existing file is kept unless `overwrite` is Overwrite::allow. Values are

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "roughsphere/datasets/atomic_file.hpp"
+#include "roughsphere/datasets/read_options.hpp"
 
 namespace roughsphere::datasets {
 
@@ -44,8 +45,9 @@ struct SweepTable {
 /// non-finite value in a row whose status is "converged" (other rows may hold NaN).
 std::vector<std::string> validation_errors(const SweepTable& table);
 
-/// Reads and validates a sweep file; throws DataError naming the file on any problem.
-SweepTable read_sweep_table(const std::filesystem::path& path);
+/// Reads and validates a sweep file; throws DataError naming the file on any problem (a crash of
+/// the HDF5 library on a corrupt file included: see read_options.hpp).
+SweepTable read_sweep_table(const std::filesystem::path& path, const ReadOptions& options = {});
 
 /// Validates, then writes atomically (temporary file + rename; no overwrite unless allowed).
 void write_sweep_table(const std::filesystem::path& path, const SweepTable& table,

@@ -1,0 +1,17 @@
+#pragma once
+// How HDF5 files are read. The HDF5 C library (1.10) can crash or hang on a corrupt file (seen
+// here: segmentation faults in its global-heap and B-tree code, aborts, endless loops, for single
+// flipped bytes), which no exception handler can catch. By default a file is therefore first read
+// in a forked child process: a crash or hang there becomes a DataError naming the file, and only
+// a file the child read cleanly is then read in this process, from the same bytes.
+namespace roughsphere::datasets {
+
+struct ReadOptions {
+  /// Probe the file in a child process first (POSIX fork). Turn off only for debugging, or set
+  /// the environment variable ROUGHSPHERE_HDF5_IN_PROCESS=1.
+  bool isolate = true;
+  /// A child still reading after this long is stopped and the file reported as unreadable.
+  unsigned timeout_seconds = 60;
+};
+
+}  // namespace roughsphere::datasets

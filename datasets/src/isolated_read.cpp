@@ -1,0 +1,123 @@
+#include "isolated_read.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "roughsphere/datasets/data_error.hpp"
+
+namespace roughsphere::datasets::detail {
+namespace {
+
+void write_all(int fd, const std::string& text) {
+  const char* p = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+std::string read_all(int fd) {
+  std::string out;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    out.append(buffer, static_cast<std::size_t>(n));
+  }
+  return out;
+}
+
+// The child's report: "<line>\n<detail>" for a DataError, "!<message>" for anything else.
+[[noreturn]] void child(int fd, const std::function<void()>& reader, unsigned timeout_seconds) {
+  // Crash signals must kill the child, whatever handlers the parent installed (a test framework's,
+  // say); its output must not mix with the parent's (glibc's "stack smashing detected" etc.).
+  for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGALRM}) std::signal(sig, SIG_DFL);
+  const int devnull = ::open("/dev/null", O_WRONLY);
+  if (devnull >= 0) {
+    ::dup2(devnull, STDOUT_FILENO);
+    ::dup2(devnull, STDERR_FILENO);
+  }
+  ::alarm(timeout_seconds);
+  int code = 0;
+  try {
+    reader();
+  } catch (const DataError& e) {
+    write_all(fd, std::to_string(e.line()) + "\n" + e.detail());
+    code = 1;
+  } catch (const std::exception& e) {
+    write_all(fd, std::string("!") + e.what());
+    code = 2;
+  } catch (...) {
+    write_all(fd, "!unknown exception");
+    code = 2;
+  }
+  ::close(fd);
+  std::_Exit(code);
+}
+
+}  // namespace
+
+std::string read_file_bytes(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw DataError(file, 0, "cannot open for reading");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw DataError(file, 0, "read error");
+  return bytes;
+}
+
+void probe_in_child(const std::string& file, const std::function<void()>& reader,
+                    const ReadOptions& options) {
+  if (!options.isolate) return;
+  if (const char* env = std::getenv("ROUGHSPHERE_HDF5_IN_PROCESS"); env && std::strcmp(env, "1") == 0)
+    return;
+  int fds[2];
+  if (::pipe(fds) != 0) return;  // cannot isolate: read in process
+  std::fflush(nullptr);           // the child must not flush the parent's buffered output again
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    child(fds[1], reader, options.timeout_seconds);
+  }
+  ::close(fds[1]);
+  const std::string report = read_all(fds[0]);
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGALRM)
+      throw DataError(file, 0, "the HDF5 library did not finish reading within " +
+                                   std::to_string(options.timeout_seconds) + " s: the file is corrupt");
+    throw DataError(file, 0, std::string("the HDF5 library crashed reading this file (signal ") +
+                                 std::to_string(sig) + ", " + ::strsignal(sig) + "): the file is corrupt");
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 1) {
+    const auto nl = report.find('\n');
+    const std::size_t line = nl == std::string::npos ? 0 : std::strtoul(report.c_str(), nullptr, 10);
+    throw DataError(file, line, nl == std::string::npos ? report : report.substr(nl + 1));
+  }
+  throw DataError(file, 0, "cannot read (corrupt file?): " +
+                               (report.size() > 1 ? report.substr(1) : std::string("reader failed")));
+}
+
+}  // namespace roughsphere::datasets::detail

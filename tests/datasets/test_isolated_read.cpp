@@ -1,0 +1,70 @@
+// A crash or hang of the HDF5 library on a corrupt file must become a DataError, not take the
+// caller down: the reader runs first in a child process (datasets/src/isolated_read.hpp).
+#include <catch2/catch.hpp>
+#include <csignal>
+
+#include "../../datasets/src/isolated_read.hpp"
+#include "example_sets.hpp"
+#include "roughsphere/datasets/data_error.hpp"
+#include "roughsphere/datasets/store.hpp"
+#include "temp_dir.hpp"
+
+using namespace roughsphere;
+using datasets::DataError;
+using datasets::ReadOptions;
+using Catch::Matchers::Contains;
+
+TEST_CASE("probe_in_child turns crashes, hangs and errors of a reader into DataErrors",
+          "[datasets][corrupt]") {
+  const ReadOptions quick{true, 1};
+  CHECK_NOTHROW(datasets::detail::probe_in_child("f.h5", [] {}, quick));
+  CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { std::raise(SIGSEGV); }, quick),
+                    Contains("f.h5: the HDF5 library crashed reading this file (signal 11"));
+  CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { std::abort(); }, quick),
+                    Contains("crashed") && Contains("signal 6"));
+  CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { for (volatile int i = 0;; i = i + 1) {} }, quick),
+                    Contains("f.h5: the HDF5 library did not finish reading within 1 s"));
+  try {
+    datasets::detail::probe_in_child("f.h5", [] { throw DataError("f.h5", 7, "bad cell"); }, quick);
+    FAIL("no error");
+  } catch (const DataError& e) {
+    CHECK(e.file() == "f.h5");
+    CHECK(e.line() == 7);
+    CHECK(std::string(e.what()) == "f.h5:7: bad cell");
+  }
+  CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { throw std::bad_alloc(); }, quick),
+                    Contains("f.h5: cannot read (corrupt file?)"));
+  // Isolation off: the reader is not run here at all (the caller reads in process).
+  CHECK_NOTHROW(datasets::detail::probe_in_child("f.h5", [] { std::raise(SIGSEGV); }, ReadOptions{false, 1}));
+}
+
+TEST_CASE("a byte flipped anywhere in a file gives a result or a DataError, never a crash",
+          "[datasets][corrupt]") {
+  // HDF5 1.10.8 segfaults, aborts or loops on some single-byte corruptions of files like this one:
+  // flipping each of its 13312 bytes in turn gave 326 segfaults, 54 hangs and 2 aborts. Every 23rd
+  // byte is tried here (an isolated read costs a fork, about 20 ms); this test survives only if
+  // every crash is contained.
+  test::TempDir dir;
+  const auto good = dir / "good.h5";
+  datasets::write_data_file(good, {test::example_set("a"), test::example_set("b")},
+                            datasets::Overwrite::refuse);
+  const std::string bytes = test::read_bytes(good);
+  const auto bad = dir / "flipped.h5";
+  int accepted = 0, refused = 0;
+  for (std::size_t i = 0; i < bytes.size(); i += 23) {
+    std::string b = bytes;
+    b[i] = static_cast<char>(b[i] ^ 0xff);
+    test::write_text(bad, b);
+    try {
+      const auto f = datasets::read_data_file(bad, ReadOptions{true, 2});
+      ++accepted;  // a flipped data or padding byte: still a valid file, maybe other numbers
+      CHECK(datasets::validation_errors(f.sets.at(0)).empty());
+    } catch (const DataError& e) {
+      ++refused;
+      if (e.file() != bad.string()) FAIL_CHECK("error does not name the file: " << e.what());
+    }
+  }
+  INFO(accepted << " flips accepted, " << refused << " refused");
+  CHECK(refused > 20);
+  CHECK(accepted + refused == int((bytes.size() + 22) / 23));
+}
