@@ -113,10 +113,25 @@ H5::H5File open_image(const std::string& file, const std::string& bytes) {
 H5::H5File create_for_writing(const std::string& file) {
   silence_hdf5();
   try {
-    return H5::H5File(file, H5F_ACC_TRUNC);
+    H5::FileCreatPropList fcpl;
+    H5Pset_obj_track_times(fcpl.getId(), false);  // the root group's times
+    H5::FileAccPropList fapl;
+    H5Pset_libver_bounds(fapl.getId(), H5F_LIBVER_V18, H5F_LIBVER_V18);
+    return H5::H5File(file, H5F_ACC_TRUNC, fcpl, fapl);
   } catch (const H5::Exception& e) {
     throw DataError(file, 0, "cannot create HDF5 file: " + hdf5_message(e));
   }
+}
+
+H5::Group create_group(H5::H5File& file, const std::string& name) {
+  const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(gcpl, false);
+  const hid_t id = H5Gcreate2(file.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  if (id < 0) throw H5::GroupIException("create_group", "H5Gcreate2 failed for '" + name + "'");
+  H5::Group group(id);  // takes its own reference
+  H5Gclose(id);
+  return group;
 }
 
 void write_string_attribute(H5::H5Object& object, const std::string& name, const std::string& value) {
@@ -160,7 +175,12 @@ void write_double_dataset(H5::Group& group, const std::string& name, const std::
                           const std::string& units) {
   const hsize_t n = values.size();
   H5::DataSpace space(1, &n);
-  H5::DataSet d = group.createDataSet(name, H5::PredType::IEEE_F64LE, space, untimed_dataset_plist());
+  H5::DSetCreatPropList plist = untimed_dataset_plist();
+  if (n > 0) {
+    plist.setChunk(1, &n);
+    plist.setFletcher32();
+  }
+  H5::DataSet d = group.createDataSet(name, H5::PredType::IEEE_F64LE, space, plist);
   if (n > 0) d.write(values.data(), H5::PredType::NATIVE_DOUBLE);
   write_string_attribute(d, "units", units);
 }

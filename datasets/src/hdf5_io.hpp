@@ -20,8 +20,13 @@ std::string hdf5_message(const H5::Exception& e);
 /// checking the HDF5 signature. Throws DataError naming `file`.
 H5::H5File open_image(const std::string& file, const std::string& bytes);
 
-/// Creates (truncates) a file for writing; the caller writes to a temporary path.
+/// Creates (truncates) a file for writing; the caller writes to a temporary path. The file uses
+/// the HDF5 1.8 object formats (readable by HDF5 >= 1.8 and h5py), whose metadata carry
+/// checksums, and records no object times (same content, same bytes).
 H5::H5File create_for_writing(const std::string& file);
+
+/// A group without recorded times.
+H5::Group create_group(H5::H5File& file, const std::string& name);
 
 /// Where a reader is: the file, and the object inside it ("group 'ss-R25' attribute 'sigma_m'").
 struct Where {
@@ -38,8 +43,9 @@ void write_int_attribute(H5::H5Object& object, const std::string& name, int valu
 void write_bool_attribute(H5::H5Object& object, const std::string& name, bool value);
 void write_string_array_attribute(H5::H5Object& object, const std::string& name,
                                   const std::vector<std::string>& values);
-/// A 1-D float64 data set with a `units` string attribute; object times are not recorded, so the
-/// same content gives the same bytes.
+/// A 1-D float64 data set with a `units` string attribute, stored as one chunk with the Fletcher32
+/// checksum filter (a corrupted value is an error on reading, not a silently different number);
+/// object times are not recorded, so the same content gives the same bytes.
 void write_double_dataset(H5::Group& group, const std::string& name, const std::vector<double>& values,
                           const std::string& units);
 void write_string_dataset(H5::Group& group, const std::string& name,

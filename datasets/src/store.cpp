@@ -116,7 +116,7 @@ DataSet read_group(const H5::Group& g, const std::string& name, const std::strin
 }
 
 void write_group(H5::H5File& f, const DataSet& s) {
-  H5::Group g = f.createGroup(s.name);
+  H5::Group g = detail::create_group(f, s.name);
   detail::write_string_attribute(g, "title", s.title);
   detail::write_string_attribute(g, "source", s.source);
   detail::write_bool_attribute(g, "synthetic", s.synthetic);
