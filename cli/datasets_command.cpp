@@ -15,6 +15,7 @@
 #include "roughsphere/datasets/generator.hpp"
 #include "roughsphere/datasets/metadata.hpp"
 #include "roughsphere/datasets/store.hpp"
+#include "roughsphere/datasets/sweep_table.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 
 #ifndef ROUGHSPHERE_DATA_DIR
@@ -97,7 +98,7 @@ DatasetsCommand::DatasetsCommand(CLI::App& app) {
   show_->add_option("files", files_, "HDF5 data-set files to search (default: the data folder)");
   show_->add_flag("--json", json_, "print one JSON object");
 
-  validate_ = command_->add_subcommand("validate", "check files against the schema (exit 2 on the first bad file)");
+  validate_ = command_->add_subcommand("validate", "check data-set files and sweep tables against their schema (exit 2 on the first bad file)");
   validate_->add_option("files", files_, "HDF5 data-set files (default: the data folder)");
 
   generate_ = command_->add_subcommand("generate", "generate the synthetic measurement-style sets (seeded, reproducible)");
@@ -218,14 +219,30 @@ int DatasetsCommand::run_show() const {
 }
 
 int DatasetsCommand::run_validate() const {
-  const std::vector<DataFile> files = load_files(files_);
-  std::size_t sets = 0;
-  for (const auto& f : files) {
-    for (const auto& s : f.sets) point_groups(s);  // the model accepts every point, too
-    sets += f.sets.size();
-    std::cout << "ok " << f.path << " (" << f.sets.size() << " sets)\n";
+  std::vector<std::string> paths = files_;
+  if (paths.empty()) {
+    const fs::path dir = default_data_dir();
+    if (!fs::is_directory(dir))
+      throw DataError(dir.string(), 0, "data folder does not exist (name files, or set ROUGHSPHERE_DATA_DIR)");
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file() && e.path().extension() == ".h5") paths.push_back(e.path().string());
+    std::sort(paths.begin(), paths.end());
   }
-  std::cout << files.size() << " file(s), " << sets << " set(s) valid\n";
+  std::size_t sets = 0;
+  for (const auto& path : paths) {
+    try {
+      const DataFile f = datasets::read_data_file(path);
+      for (const auto& s : f.sets) point_groups(s);  // the model accepts every point, too
+      sets += f.sets.size();
+      std::cout << "ok " << path << " (" << f.sets.size() << " data sets)\n";
+    } catch (const DataError& e) {
+      if (std::string(e.what()).find("is 'roughsphere-sweep'") == std::string::npos) throw;
+      const datasets::SweepTable t = datasets::read_sweep_table(path);
+      std::cout << "ok " << path << " (sweep table, " << t.rows() << " rows, " << t.columns.size()
+                << " columns)\n";
+    }
+  }
+  std::cout << paths.size() << " file(s) valid, " << sets << " data set(s)\n";
   return exit_ok;
 }
 

@@ -191,7 +191,9 @@ TEST_CASE("datasets list/validate on a corrupt or truncated file: exit 2 naming 
       CHECK(r.err.size() < 600);  // one message, not an HDF5 error stack
     }
   }
-  CHECK(run_roughsphere("datasets validate " + q(good)).exit_code == 0);
+  const CliResult ok = run_roughsphere("datasets validate " + q(good));
+  CHECK(ok.exit_code == 0);
+  CHECK_THAT(ok.out, Contains("ok " + good.string() + " (1 data sets)"));
 }
 
 TEST_CASE("datasets generate: reproducible bytes, provenance, no overwrite", "[cli][datasets][generator]") {

@@ -7,8 +7,9 @@
 namespace roughsphere::datasets {
 
 struct ReadOptions {
-  /// Probe the file in a child process first (POSIX fork). Turn off only for debugging, or set
-  /// the environment variable ROUGHSPHERE_HDF5_IN_PROCESS=1.
+  /// Probe the file in a child process first (POSIX fork; about 20 ms). Read files before
+  /// starting worker threads: a child forked from a multithreaded process inherits only the
+  /// calling thread. Turn off only for debugging, or set ROUGHSPHERE_HDF5_IN_PROCESS=1.
   bool isolate = true;
   /// A child still reading after this long is stopped and the file reported as unreadable.
   unsigned timeout_seconds = 60;
