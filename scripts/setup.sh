@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev        # model: dense linear algebra (full numerical model)
   libceres-dev         # fitting: least squares with automatic derivatives
   libhdf5-dev hdf5-tools  # datasets: the store, and h5dump for its tests
+  python3-h5py         # datasets tests: the files are readable and writable by h5py
   catch2               # tests (v2.13 on Debian 12)
   libbenchmark-dev     # bench/: Google Benchmark
   libfmt-dev           # formatting of tables and messages
