@@ -1,7 +1,6 @@
 #include "hdf5_io.hpp"
 
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 
 #include "roughsphere/datasets/data_error.hpp"
@@ -87,18 +86,25 @@ void fail(const Where& where, const std::string& message) {
   throw DataError(where.file, 0, where.object.empty() ? message : where.object + ": " + message);
 }
 
-H5::H5File open_for_reading(const std::string& file) {
+H5::H5File open_image(const std::string& file, const std::string& bytes) {
   silence_hdf5();
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw DataError(file, 0, "no such file");
-  if (!fs::is_regular_file(file, ec)) throw DataError(file, 0, "not a regular file");
-  const htri_t is_hdf5 = H5Fis_hdf5(file.c_str());
-  if (is_hdf5 <= 0)
+  // The superblock signature sits at offset 0, or 512, 1024, 2048, ... after a user block.
+  static const std::string signature("\x89HDF\r\n\x1a\n", 8);
+  bool found = false;
+  for (std::size_t offset = 0; offset + signature.size() <= bytes.size() && !found;
+       offset = offset == 0 ? 512 : 2 * offset)
+    found = bytes.compare(offset, signature.size(), signature) == 0;
+  if (!found)
     throw DataError(file, 0, "not an HDF5 file (no HDF5 signature: empty, truncated at the start, "
                              "or another format)");
   try {
-    return H5::H5File(file, H5F_ACC_RDONLY);
+    H5::FileAccPropList fapl;
+    // The core (memory) driver on a copy of the bytes, without a backing file.
+    H5Pset_fapl_core(fapl.getId(), 1 << 16, false);
+    H5Pset_file_image(fapl.getId(), const_cast<char*>(bytes.data()), bytes.size());
+    // The core driver refuses a name that exists on disk; under /dev/null no path can exist.
+    return H5::H5File("/dev/null/roughsphere-memory-image.h5", H5F_ACC_RDONLY,
+                      H5::FileCreatPropList::DEFAULT, fapl);
   } catch (const H5::Exception& e) {
     throw DataError(file, 0, "cannot open as HDF5 (corrupt or truncated?): " + hdf5_message(e));
   }
@@ -107,10 +113,25 @@ H5::H5File open_for_reading(const std::string& file) {
 H5::H5File create_for_writing(const std::string& file) {
   silence_hdf5();
   try {
-    return H5::H5File(file, H5F_ACC_TRUNC);
+    H5::FileCreatPropList fcpl;
+    H5Pset_obj_track_times(fcpl.getId(), false);  // the root group's times
+    H5::FileAccPropList fapl;
+    H5Pset_libver_bounds(fapl.getId(), H5F_LIBVER_V18, H5F_LIBVER_V18);
+    return H5::H5File(file, H5F_ACC_TRUNC, fcpl, fapl);
   } catch (const H5::Exception& e) {
     throw DataError(file, 0, "cannot create HDF5 file: " + hdf5_message(e));
   }
+}
+
+H5::Group create_group(H5::H5File& file, const std::string& name) {
+  const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(gcpl, false);
+  const hid_t id = H5Gcreate2(file.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  if (id < 0) throw H5::GroupIException("create_group", "H5Gcreate2 failed for '" + name + "'");
+  H5::Group group(id);  // takes its own reference
+  H5Gclose(id);
+  return group;
 }
 
 void write_string_attribute(H5::H5Object& object, const std::string& name, const std::string& value) {
@@ -154,7 +175,12 @@ void write_double_dataset(H5::Group& group, const std::string& name, const std::
                           const std::string& units) {
   const hsize_t n = values.size();
   H5::DataSpace space(1, &n);
-  H5::DataSet d = group.createDataSet(name, H5::PredType::IEEE_F64LE, space, untimed_dataset_plist());
+  H5::DSetCreatPropList plist = untimed_dataset_plist();
+  if (n > 0) {
+    plist.setChunk(1, &n);
+    plist.setFletcher32();
+  }
+  H5::DataSet d = group.createDataSet(name, H5::PredType::IEEE_F64LE, space, plist);
   if (n > 0) d.write(values.data(), H5::PredType::NATIVE_DOUBLE);
   write_string_attribute(d, "units", units);
 }
