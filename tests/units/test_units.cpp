@@ -21,6 +21,15 @@ TEST_CASE("quantities with units convert to SI by their definitions") {
   CHECK(parse_quantity("+1e-3", Dimension::length) == 1e-3);  // bare number: SI
 }
 
+TEST_CASE("a unit prefix is applied without a second rounding") {
+  // 0.81 * 1e-3 is not the double nearest 0.00081; moving the exponent before parsing is.
+  CHECK(parse_quantity("0.81mm", Dimension::length) == 0.00081);
+  CHECK(parse_quantity("1.2um", Dimension::length) == 1.2e-6);
+  CHECK(parse_quantity("6.27GPa", Dimension::pressure) == 6.27e9);
+  CHECK(parse_quantity("2.5e-2mm", Dimension::length) == 2.5e-5);
+  CHECK(parse_quantity("-0.5 mN", Dimension::force) == -0.5e-3);
+}
+
 TEST_CASE("bad quantities are refused with a message that names the text") {
   auto message_of = [](const char* text, Dimension d) {
     try {

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <utility>
 
 namespace roughsphere::units {
@@ -54,6 +55,26 @@ const UnitEntry* lookup(std::string_view unit, Dimension d) {
     case Dimension::dimensionless: return nullptr;
   }
   return nullptr;
+}
+
+/// The number text [first, last) times factor = 10^k, rounded once: the decimal exponent is moved
+/// before parsing ("0.81" mm -> "0.81e-3" m), because 0.81 * 1e-3 rounds twice and misses the
+/// double nearest 0.00081.
+double scaled_by_power_of_ten(const std::string& quoted, const char* first, const char* last, double factor) {
+  const long k = std::lround(std::log10(factor));
+  std::string text(first, last);
+  long exponent = 0;
+  const std::size_t e = text.find_first_of("eE");
+  if (e != std::string::npos) {
+    exponent = std::strtol(text.c_str() + e + 1, nullptr, 10);
+    text.resize(e);
+  }
+  text += "e" + std::to_string(exponent + k);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    throw UnitError(quoted + " is out of the range of a double");
+  return value;
 }
 
 }  // namespace
@@ -115,7 +136,7 @@ double parse_quantity(std::string_view text, Dimension d) {
   if (d == Dimension::dimensionless)
     throw UnitError(quoted + " carries a unit '" + std::string(unit) +
                     "' but a dimensionless number was expected");
-  if (const UnitEntry* e = lookup(unit, d)) return value * e->factor;
+  if (const UnitEntry* e = lookup(unit, d)) return scaled_by_power_of_ten(quoted, first, end, e->factor);
   throw UnitError(quoted + " has an unknown unit '" + std::string(unit) + "' for a " +
                   describe(d) + "; accepted (case-sensitive): " + accepted_units(d));
 }
