@@ -47,6 +47,7 @@ add_subdirectory(datasets)
 add_subdirectory(model)
 add_subdirectory(fitting)
 add_subdirectory(reports)
+add_subdirectory(scenes)
 add_subdirectory(cli)
 
 if(ROUGHSPHERE_BUILD_TESTS)

@@ -16,6 +16,7 @@ add_library(roughsphere_cli_lib STATIC
   grid_axis.cpp
   sweep_command.cpp
   report_command.cpp
+  scene_command.cpp
 )
 target_include_directories(roughsphere_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -23,8 +24,8 @@ target_link_libraries(roughsphere_cli_lib
   PUBLIC roughsphere::model roughsphere::units roughsphere::fitting CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE roughsphere_warnings)
 # `roughsphere datasets`: the store, the default data folder and the version stamped on generated sets.
-target_link_libraries(roughsphere_cli_lib PUBLIC roughsphere::datasets roughsphere::reports)
-set_source_files_properties(datasets_command.cpp sweep_command.cpp report_command.cpp PROPERTIES COMPILE_DEFINITIONS
+target_link_libraries(roughsphere_cli_lib PUBLIC roughsphere::datasets roughsphere::reports roughsphere::scenes)
+set_source_files_properties(datasets_command.cpp sweep_command.cpp report_command.cpp scene_command.cpp PROPERTIES COMPILE_DEFINITIONS
   "ROUGHSPHERE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/datasets/data\";ROUGHSPHERE_VERSION=\"${PROJECT_VERSION}\"")
 
 add_executable(roughsphere main.cpp)

@@ -9,6 +9,7 @@
 #include "option_error.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 #include "report_command.hpp"
+#include "scene_command.hpp"
 #include "solve_command.hpp"
 #include "sweep_command.hpp"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   FitCommand fit(app);
   SweepCommand sweep(app);
   ReportCommand report(app);
+  SceneCommand scene(app);
 
   // CLI11 reports an unknown first word only as "a subcommand is required": name it instead.
   auto is_subcommand = [&app](const std::string& word) {
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
     if (fit.selected()) return fit.run();
     if (sweep.selected()) return sweep.run();
     if (report.selected()) return report.run();
+    if (scene.selected()) return scene.run();
   } catch (const OptionError& e) {
     std::cerr << "roughsphere: " << e.what() << '\n';
     return exit_bad_input;

@@ -1,0 +1,232 @@
+#include "roughsphere/scenes/error_envelope.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "roughsphere/model/compact.hpp"
+#include "roughsphere/model/invalid_input.hpp"
+
+namespace roughsphere::scenes {
+
+std::string_view model_name(Model m) {
+  switch (m) {
+    case Model::hertz: return "hertz";
+    case Model::compact: return "compact";
+    case Model::full: return "full";
+  }
+  return "unknown";
+}
+
+double effective_hardness_ratio(double c1_Pa, double c2, double sigma_m, double slope, double Eprime_Pa) {
+  if (c2 == 0.0) return c1_Pa / Eprime_Pa;
+  // d_v = sqrt(2 pi) a_s and a_s = sqrt(8/pi) (sigma/m) erfcx: the factor is 4 sigma / m (Eq. 5, 6).
+  return c1_Pa * std::pow(4.0 * sigma_m / (slope * 1e-6), c2) / Eprime_Pa;
+}
+
+namespace {
+
+void sorted_unique(std::vector<double>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); }), v.end());
+}
+
+std::size_t position(const std::vector<double>& axis, double x) {
+  for (std::size_t i = 0; i < axis.size(); ++i)
+    if (std::abs(axis[i] - x) <= 1e-9 * std::max(1.0, std::abs(x))) return i;
+  throw std::logic_error("envelope axis lookup");
+}
+
+/// The grid indices bracketing x: {i, i} on a node, {i, i+1} between; nullopt outside.
+std::optional<std::pair<std::size_t, std::size_t>> bracket(const std::vector<double>& axis, double x) {
+  // axis is sorted ascending (sorted_unique); a value within 1e-9 (relative) of a node is on it.
+  for (std::size_t i = 0; i < axis.size(); ++i) {
+    if (std::abs(axis[i] - x) <= 1e-9 * std::max(1.0, std::abs(x))) return std::make_pair(i, i);
+    if (i + 1 < axis.size() && x > axis[i] && x < axis[i + 1]) return std::make_pair(i, i + 1);
+  }
+  return std::nullopt;
+}
+
+double round_up(double x) {
+  if (!std::isfinite(x) || x == 0.0) return x;
+  const double scale = std::pow(10.0, std::floor(std::log10(x)) - 2);
+  return std::ceil(x / scale * (1 - 1e-12)) * scale;
+}
+
+}  // namespace
+
+void ErrorEnvelope::index() {
+  alpha_.clear();
+  tau_.clear();
+  c2_.clear();
+  for (const auto& r : rows) {
+    alpha_.push_back(r.alpha);
+    tau_.push_back(r.tau);
+    c2_.push_back(r.c2);
+  }
+  sorted_unique(alpha_);
+  sorted_unique(tau_);
+  sorted_unique(c2_);
+  node_rows_.assign(alpha_.size() * tau_.size() * c2_.size(), {});
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    const auto& r = rows[n];
+    node_rows_[node(position(alpha_, r.alpha), position(tau_, r.tau), position(c2_, r.c2))].push_back(n);
+  }
+  for (auto& list : node_rows_)
+    std::sort(list.begin(), list.end(), [this](std::size_t a, std::size_t b) { return rows[a].h < rows[b].h; });
+}
+
+std::optional<double> ErrorEnvelope::bound(Model m, const EnvelopePoint& p, const OutputSet& outputs) const {
+  if (m == Model::full) return std::nullopt;
+  const auto bi = bracket(alpha_, p.alpha), bj = bracket(tau_, p.tau), bk = bracket(c2_, p.c2);
+  if (!bi || !bj || !bk) return std::nullopt;
+  double worst = 0.0;
+  bool any_output = false;
+  for (std::size_t i : {bi->first, bi->second})
+    for (std::size_t j : {bj->first, bj->second})
+      for (std::size_t k : {bk->first, bk->second}) {
+        const auto& list = node_rows_[node(i, j, k)];
+        // The two rows whose h brackets p.h (h grows with c1 along the list).
+        std::size_t lo = list.size(), hi = list.size();
+        for (std::size_t n = 0; n < list.size(); ++n) {
+          const double h = rows[list[n]].h;
+          if (std::abs(h - p.h) <= 1e-12 * h) { lo = hi = n; break; }
+          if (n + 1 < list.size() && p.h > h && p.h < rows[list[n + 1]].h) { lo = n; hi = n + 1; break; }
+        }
+        if (lo == list.size()) return std::nullopt;
+        for (std::size_t n : {lo, hi}) {
+          const auto& err = m == Model::hertz ? rows[list[n]].hertz_error : rows[list[n]].compact_error;
+          for (int o = 0; o < scalar_output_count; ++o) {
+            if (!outputs.has(static_cast<Output>(o))) continue;
+            any_output = true;
+            if (!std::isfinite(err[o])) return std::nullopt;
+            worst = std::max(worst, err[o]);
+          }
+        }
+      }
+  if (!any_output) return std::nullopt;
+  return worst + reference_tolerance;
+}
+
+ErrorEnvelope envelope_from_sweep(const datasets::SweepTable& sweep, const std::string& source) {
+  ErrorEnvelope e;
+  e.source = source;
+  e.grid = sweep.grid;
+  // The sweep command records its full-model tolerance at the end of the grid description.
+  std::smatch m;
+  static const std::regex tol_re("tolerance ([0-9.eE+-]+)");
+  if (!std::regex_search(sweep.grid, m, tol_re))
+    throw std::runtime_error(source + ": the sweep's grid description does not state its tolerance");
+  e.reference_tolerance = std::stod(m[1].str());
+  const auto& col = [&](const char* n) -> const std::vector<double>& { return sweep.column(n).values; };
+  const auto &alpha = col("alpha"), &tau = col("tau"), &c2 = col("c2"), &c1 = col("c1_over_Eprime");
+  const auto &rho = col("rho"), &Ep = col("Eprime"), &sigma = col("sigma"), &slope = col("slope"), &load = col("load");
+  const auto &P0 = col("P0_ratio"), &aL = col("a_L_ratio"), &gamma = col("gamma"), &kappa = col("kappa_ratio");
+  const double nan = std::nan("");
+  for (std::size_t i = 0; i < sweep.rows(); ++i) {
+    EnvelopeRow r;
+    r.alpha = alpha[i];
+    r.tau = tau[i];
+    r.c2 = c2[i];
+    r.c1_over_Eprime = c1[i];
+    r.h = effective_hardness_ratio(c1[i] * Ep[i], c2[i], sigma[i], slope[i], Ep[i]);
+    r.hertz_error.fill(nan);
+    r.compact_error.fill(nan);
+    if (sweep.status[i] == "converged") {
+      const int a = static_cast<int>(Output::a_L), p = static_cast<int>(Output::P0),
+                g = static_cast<int>(Output::gamma), k = static_cast<int>(Output::kappa);
+      // Hertz: P0' = a_L' = kappa' = 1 and gamma = 1/2 by definition.
+      r.hertz_error[a] = std::abs(1.0 / aL[i] - 1.0);
+      r.hertz_error[p] = std::abs(1.0 / P0[i] - 1.0);
+      r.hertz_error[g] = std::abs(0.5 / gamma[i] - 1.0);
+      r.hertz_error[k] = std::abs(1.0 / kappa[i] - 1.0);
+      ContactParameters c{rho[i], Ep[i], sigma[i], slope[i], load[i]};
+      try {
+        const CompactResult cr = compact_model(c);
+        if (cr.report.usable()) {
+          r.compact_error[a] = std::abs(cr.a_L_ratio / aL[i] - 1.0);
+          r.compact_error[p] = std::abs(cr.P0_ratio / P0[i] - 1.0);
+          r.compact_error[g] = std::abs(cr.gamma / gamma[i] - 1.0);
+          r.compact_error[k] = std::abs(cr.kappa_ratio / kappa[i] - 1.0);
+        }
+      } catch (const InvalidInput&) {
+        // left NaN: no measurement
+      }
+    }
+    e.rows.push_back(r);
+  }
+  e.index();
+  return e;
+}
+
+std::string envelope_to_json(const ErrorEnvelope& e) {
+  // One row per line keeps the file diffable; errors are rounded up, never down.
+  std::ostringstream out;
+  auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : std::string("null"); };
+  out << "{\n  \"schema\": \"roughsphere-scene-envelope\",\n  \"schema_version\": 1,\n";
+  out << "  \"source\": " << nlohmann::json(e.source).dump() << ",\n";
+  out << "  \"grid\": " << nlohmann::json(e.grid).dump() << ",\n";
+  out << "  \"reference_tolerance\": " << num(e.reference_tolerance) << ",\n";
+  out << "  \"method\": " << nlohmann::json(
+      "relative error |model/full - 1| of Hertz and of the compact model (paper coefficients, Eq. 18) "
+      "against the full model, per sweep case, rounded up to 3 significant digits; null where the "
+      "full model did not converge or the compact model is outside P0' >= 0.01. h = c1 (4 sigma/(m "
+      "1um))^c2 / E'. Regenerate with: roughsphere scene envelope --out scenes/envelope.json").dump() << ",\n";
+  out << "  \"columns\": [\"alpha\", \"tau\", \"c2\", \"c1_over_Eprime\", \"h\", "
+         "\"hertz_a_L\", \"hertz_P0\", \"hertz_gamma\", \"hertz_kappa\", "
+         "\"compact_a_L\", \"compact_P0\", \"compact_gamma\", \"compact_kappa\"],\n";
+  out << "  \"rows\": [\n";
+  for (std::size_t i = 0; i < e.rows.size(); ++i) {
+    const auto& r = e.rows[i];
+    out << "    [" << fmt::format("{:.10g}, {:.10g}, {:.10g}, {:.10g}, {:.10g}", r.alpha, r.tau, r.c2, r.c1_over_Eprime, r.h);
+    for (double x : r.hertz_error) out << ", " << num(round_up(x));
+    for (double x : r.compact_error) out << ", " << num(round_up(x));
+    out << (i + 1 < e.rows.size() ? "],\n" : "]\n");
+  }
+  out << "  ]\n}\n";
+  return out.str();
+}
+
+ErrorEnvelope read_envelope(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the envelope file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& ex) {
+    throw std::runtime_error(path + ": not valid JSON: " + ex.what());
+  }
+  if (j.value("schema", "") != "roughsphere-scene-envelope" || j.value("schema_version", 0) != 1)
+    throw std::runtime_error(path + ": not a roughsphere-scene-envelope version 1 file");
+  ErrorEnvelope e;
+  e.source = j.at("source").get<std::string>();
+  e.grid = j.at("grid").get<std::string>();
+  e.reference_tolerance = j.at("reference_tolerance").get<double>();
+  const double nan = std::nan("");
+  auto val = [nan](const nlohmann::json& x) { return x.is_null() ? nan : x.get<double>(); };
+  for (const auto& row : j.at("rows")) {
+    if (row.size() != 13) throw std::runtime_error(path + ": a row does not have 13 columns");
+    EnvelopeRow r;
+    r.alpha = row[0].get<double>();
+    r.tau = row[1].get<double>();
+    r.c2 = row[2].get<double>();
+    r.c1_over_Eprime = row[3].get<double>();
+    r.h = row[4].get<double>();
+    for (int o = 0; o < scalar_output_count; ++o) {
+      r.hertz_error[o] = val(row[5 + o]);
+      r.compact_error[o] = val(row[9 + o]);
+    }
+    e.rows.push_back(r);
+  }
+  if (e.rows.empty()) throw std::runtime_error(path + ": no rows");
+  e.index();
+  return e;
+}
+
+}  // namespace roughsphere::scenes
