@@ -49,3 +49,11 @@ roughsphere_add_test(test_fitting_cli
 add_dependencies(test_fitting_cli roughsphere)
 roughsphere_add_test(test_cli_report SOURCES cli/test_cli_report.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_report roughsphere)
+
+# --- scenes (issue 7) ---
+roughsphere_add_test(test_scenes
+  SOURCES scenes/test_scene_parsing.cpp scenes/test_model_selector.cpp scenes/test_outputs_computed.cpp
+          scenes/test_automatic_accuracy.cpp
+  LIBS roughsphere::scenes)
+roughsphere_add_test(test_cli_scene SOURCES cli/test_cli_scene.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_scene roughsphere)
