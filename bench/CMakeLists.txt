@@ -20,3 +20,7 @@ roughsphere_add_benchmark(bench_compact bench_compact.cpp)
 # The fitting library: refit of Eq. 17 on 10,000 points, and of Eq. 20 against Eq. 19.
 roughsphere_add_benchmark(bench_fit bench_fit.cpp)
 target_link_libraries(bench_fit PRIVATE roughsphere::fitting)
+
+# Scenes (issue 7): 10,000 contacts, automatic model choice against the full model everywhere.
+roughsphere_add_benchmark(bench_scene bench_scene.cpp)
+target_link_libraries(bench_scene PRIVATE roughsphere::scenes)
