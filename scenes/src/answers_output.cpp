@@ -10,25 +10,28 @@ namespace roughsphere::scenes {
 
 namespace {
 
-nlohmann::json optional_number(const std::optional<double>& x) {
-  return x && std::isfinite(*x) ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
+using Json = nlohmann::ordered_json;
 
-nlohmann::json profile_json(const RadialProfile& p, const char* name) {
-  return {{"r_m", p.r_m}, {name, p.values}};
+Json optional_number(const std::optional<double>& x) { return x && std::isfinite(*x) ? Json(*x) : Json(nullptr); }
+
+Json profile_json(const RadialProfile& p, const char* name) {
+  Json j;
+  j["r_m"] = p.r_m;
+  j[name] = p.values;
+  return j;
 }
 
 }  // namespace
 
-nlohmann::json answers_to_json(const Scene& scene, const std::vector<CaseAnswer>& answers,
+nlohmann::ordered_json answers_to_json(const Scene& scene, const std::vector<CaseAnswer>& answers,
                                const std::string& envelope_source) {
-  nlohmann::json list = nlohmann::json::array();
+  Json list = Json::array();
   std::map<std::string, int> served;
   double worst_bound = 0.0;
   int unusable = 0;
   for (const CaseAnswer& a : answers) {
     const SceneContact& sc = scene.contacts[a.contact_index];
-    nlohmann::json outputs = nlohmann::json::object();
+    Json outputs = Json::object();
     // Only what was asked for appears; a requested output the model could not give is null.
     auto put = [&](Output o, const char* key, const std::optional<double>& v) {
       if (sc.outputs.has(o)) outputs[key] = optional_number(v);
@@ -39,36 +42,40 @@ nlohmann::json answers_to_json(const Scene& scene, const std::vector<CaseAnswer>
     put(Output::kappa, "kappa_m", a.kappa_m);
     put(Output::real_area_fraction, "real_area_fraction", a.real_area_fraction);
     if (sc.outputs.has(Output::pressure_profile))
-      outputs["pressure_profile"] = a.pressure_Pa ? profile_json(*a.pressure_Pa, "P_Pa") : nlohmann::json(nullptr);
+      outputs["pressure_profile"] = a.pressure_Pa ? profile_json(*a.pressure_Pa, "P_Pa") : Json(nullptr);
     if (sc.outputs.has(Output::bulk_deformation_profile))
-      outputs["bulk_deformation_profile"] = a.omega_b_m ? profile_json(*a.omega_b_m, "omega_b_m") : nlohmann::json(nullptr);
+      outputs["bulk_deformation_profile"] = a.omega_b_m ? profile_json(*a.omega_b_m, "omega_b_m") : Json(nullptr);
     if (sc.outputs.has(Output::real_area_fraction))
       outputs["real_area_ratio_profile"] =
-          a.real_area_ratio ? profile_json(*a.real_area_ratio, "real_area_ratio") : nlohmann::json(nullptr);
+          a.real_area_ratio ? profile_json(*a.real_area_ratio, "real_area_ratio") : Json(nullptr);
     ++served[std::string(model_name(a.selection.model))];
     if (a.selection.error_bound) worst_bound = std::max(worst_bound, *a.selection.error_bound);
     unusable += a.report.usable() ? 0 : 1;
-    list.push_back({{"contact", a.contact_name},
-                    {"contact_index", a.contact_index},
-                    {"load_N", a.load_N},
-                    {"alpha", a.groups.alpha},
-                    {"tau", a.groups.tau},
-                    {"h", a.h},
-                    {"model", model_name(a.selection.model)},
-                    {"error_bound", optional_number(a.selection.error_bound)},
-                    {"tolerance", a.tolerance},
-                    {"selection", a.selection.note},
-                    {"status", to_string(a.report.status)},
-                    {"message", a.report.message},
-                    {"outputs", outputs}});
+    Json r;
+    r["contact"] = a.contact_name;
+    r["contact_index"] = a.contact_index;
+    r["load_N"] = a.load_N;
+    r["model"] = model_name(a.selection.model);
+    r["error_bound"] = optional_number(a.selection.error_bound);
+    r["tolerance"] = a.tolerance;
+    r["selection"] = a.selection.note;
+    r["status"] = to_string(a.report.status);
+    r["message"] = a.report.message;
+    r["alpha"] = a.groups.alpha;
+    r["tau"] = a.groups.tau;
+    r["h"] = a.h;
+    r["outputs"] = outputs;
+    list.push_back(std::move(r));
   }
-  return {{"scene", scene.file},
-          {"envelope", envelope_source},
-          {"cases", answers.size()},
-          {"served_by", served},
-          {"largest_error_bound", worst_bound},
-          {"unusable", unusable},
-          {"results", list}};
+  Json j;
+  j["scene"] = scene.file;
+  j["envelope"] = envelope_source;
+  j["cases"] = answers.size();
+  j["served_by"] = served;
+  j["largest_error_bound"] = worst_bound;
+  j["unusable"] = unusable;
+  j["results"] = std::move(list);
+  return j;
 }
 
 std::string answers_to_csv(const std::vector<CaseAnswer>& answers) {

@@ -114,7 +114,7 @@ std::string scene_key_for(const std::string& parameter) {
 
 SceneContact read_contact(const toml::value& v, std::size_t index, const std::string& file,
                           const MaterialTable& materials, double global_tol, bool has_global_tol,
-                          const OutputSet& global_outputs, const toml::value& root) {
+                          const OutputSet& global_outputs) {
   const TableReader r(v, file, "contact[" + std::to_string(index) + "]");
   r.allow_only({"name", "sphere", "flat", "radius", "flat_radius", "sphere_roughness", "flat_roughness",
                 "sphere_slope", "flat_slope", "microhardness", "load", "loads", "load_sweep", "tolerance",
@@ -186,7 +186,6 @@ SceneContact read_contact(const toml::value& v, std::size_t index, const std::st
   } else {
     r.fail_here("outputs", "missing: give outputs here or at the top of the file (" + output_names() + ")");
   }
-  (void)root;
 
   // The model's own checks, for every load, now: nothing runs on a scene that would fail later.
   for (double F : c.loads_N) {
@@ -223,7 +222,7 @@ Scene read_scene(const std::string& path, const MaterialTable& materials) {
   std::size_t i = 0;
   for (const toml::value& c : cv.as_array()) {
     if (!c.is_table()) r.fail("contact", c, "expected [[contact]] tables");
-    s.contacts.push_back(read_contact(c, i++, path, materials, tol, has_tol, outputs, root));
+    s.contacts.push_back(read_contact(c, i++, path, materials, tol, has_tol, outputs));
   }
   if (s.contacts.empty()) r.fail("contact", cv, "no contacts");
   return s;

@@ -11,7 +11,8 @@
 
 namespace roughsphere::scenes {
 
-nlohmann::json answers_to_json(const Scene& scene, const std::vector<CaseAnswer>& answers,
+/// Keys in reading order (nlohmann::ordered_json): contact, load, model, bound, status, outputs.
+nlohmann::ordered_json answers_to_json(const Scene& scene, const std::vector<CaseAnswer>& answers,
                                const std::string& envelope_source);
 
 /// Refuses (std::invalid_argument) answers holding profiles: a CSV row has no room for them.
