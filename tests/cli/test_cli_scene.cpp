@@ -86,7 +86,7 @@ TEST_CASE("a bad scene is refused with file, line and key, and nothing is writte
   fs::remove_all(dir);
 }
 
-TEST_CASE("--model hertz cannot give a profile: refused before any work") {
+TEST_CASE("forcing Hertz where a profile is asked for is refused before any work") {
   const auto run = run_cli("scene run " + example("thermal-joint.toml") + " --model hertz");
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.err, Catch::Contains("contact[1].outputs"));
