@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "run_cli.hpp"
 
@@ -31,8 +32,10 @@ TEST_CASE("scene run prints every answer with the model that served it and its b
   INFO(run.err);
   REQUIRE(run.exit_code == 0);
   const auto j = nlohmann::json::parse(run.out);
-  REQUIRE(j["results"].size() == 5);
+  REQUIRE(j["results"].size() == 8);  // 5 loads on the first contact, 3 on the second
+  std::set<std::string> models;
   for (const auto& r : j["results"]) {
+    models.insert(r["model"].get<std::string>());
     CHECK((r["model"] == "hertz" || r["model"] == "compact" || r["model"] == "full"));
     REQUIRE(r["error_bound"].is_number());
     CHECK(r["error_bound"].get<double>() <= r["tolerance"].get<double>());
@@ -40,6 +43,8 @@ TEST_CASE("scene run prints every answer with the model that served it and its b
     CHECK(r["outputs"].contains("kappa_m"));
     CHECK_FALSE(r["outputs"].contains("gamma"));  // not asked for in that scene
   }
+  // The example spans the three regimes (the shipped envelope decides which load gets which).
+  CHECK(models.size() == 3);
 }
 
 TEST_CASE("scene run --model forces one model; --out refuses to overwrite without --force") {
