@@ -54,3 +54,11 @@ roughsphere_add_test(test_cli_fit_hdf5 SOURCES cli/test_cli_fit_hdf5.cpp cli/run
 add_dependencies(test_cli_fit_hdf5 roughsphere)
 roughsphere_add_test(test_cli_shipped_data SOURCES cli/test_cli_shipped_data.cpp cli/run_cli.cpp LIBS)
 add_dependencies(test_cli_shipped_data roughsphere)
+
+# --- scenes (issue 7) ---
+roughsphere_add_test(test_scenes
+  SOURCES scenes/test_scene_parsing.cpp scenes/test_model_selector.cpp scenes/test_outputs_computed.cpp
+          scenes/test_automatic_accuracy.cpp scenes/test_run_scene.cpp
+  LIBS roughsphere::scenes)
+roughsphere_add_test(test_cli_scene SOURCES cli/test_cli_scene.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_scene roughsphere)
