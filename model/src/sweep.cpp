@@ -1,12 +1,10 @@
 #include "roughsphere/model/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <mutex>
-#include <thread>
 
 #include "roughsphere/model/invalid_input.hpp"
+#include "roughsphere/model/parallel_for.hpp"
 
 namespace roughsphere {
 
@@ -58,31 +56,8 @@ std::vector<SweepRecord> run_sweep(const std::vector<SweepCase>& cases, const Sw
   FullModelOptions mo = o.model;
   mo.profiles = false;
   std::vector<SweepRecord> out(cases.size());
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads =
-      std::min<std::size_t>(o.threads > 0 ? static_cast<std::size_t>(o.threads) : hw,
-                            std::max<std::size_t>(1, cases.size()));
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex progress_mutex;
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= cases.size()) return;
-      out[i] = solve_case(cases[i], o, mo);
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        o.progress(++done, cases.size());
-      }
-    }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  parallel_for(cases.size(), o.threads, [&](std::size_t i) { out[i] = solve_case(cases[i], o, mo); },
+               o.progress);
   return out;
 }
 

@@ -1,10 +1,8 @@
 #include "roughsphere/scenes/run_scene.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <mutex>
-#include <thread>
 
+#include "roughsphere/model/parallel_for.hpp"
 #include "roughsphere/scenes/scene_error.hpp"
 
 namespace roughsphere::scenes {
@@ -36,30 +34,7 @@ std::vector<CaseAnswer> run_scene(const Scene& scene, const ErrorEnvelope& envel
                                        c.sigma_m == 0.0, o.forced);
     out[n] = evaluate_case(sc, cases[n].contact, c.load_N, sel);
   };
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads = std::min<std::size_t>(o.threads > 0 ? static_cast<std::size_t>(o.threads) : hw,
-                                                    std::max<std::size_t>(1, cases.size()));
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex progress_mutex;
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t n = next.fetch_add(1);
-      if (n >= cases.size()) return;
-      solve(n);
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        o.progress(++done, cases.size());
-      }
-    }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  parallel_for(cases.size(), o.threads, solve, o.progress);
   return out;
 }
 
