@@ -7,6 +7,9 @@
 namespace roughsphere::reports {
 namespace {
 
+/// For plot text: gnuplot's enhanced mode would make the '_' of "contact_radius" a subscript.
+std::string display_name(Quantity q) { return q == Quantity::contact_radius ? "contact radius" : "compliance"; }
+
 std::string normalised_label(Quantity q) {
   return q == Quantity::contact_radius ? "a_L / a_H (-)" : "{/Symbol k} / {/Symbol k}_H (-)";
 }
@@ -25,7 +28,7 @@ std::vector<std::size_t> by_alpha(const Comparison& c) {
 Plot model_against_data(const std::vector<Comparison>& rows, const std::string& set, Quantity q,
                         bool synthetic) {
   Plot p;
-  p.title = set + (synthetic ? " (synthetic data)" : "") + ": " + to_string(q);
+  p.title = set + (synthetic ? " (synthetic data)" : "") + ": " + display_name(q);
   p.x_label = "{/Symbol a} = {/Symbol s}{/Symbol r}/a_H^2 (-)";
   p.y_label = normalised_label(q);
   p.log_x = true;
@@ -61,7 +64,7 @@ Plot model_against_data(const std::vector<Comparison>& rows, const std::string& 
 
 Plot residuals_against_alpha(const std::vector<Comparison>& rows, Quantity q) {
   Plot p;
-  p.title = "Relative difference, model against data: " + to_string(q);
+  p.title = "Relative difference, model against data: " + display_name(q);
   p.x_label = "{/Symbol a} (-)";
   p.y_label = "(model - data) / data (-)";
   p.log_x = true;
@@ -82,7 +85,7 @@ Plot residuals_against_alpha(const std::vector<Comparison>& rows, Quantity q) {
 
 Plot envelope_map(const Envelope& e) {
   Plot p;
-  p.title = "Compact model (Eqs. 17-18) against the full model: max(|dP0'|, |da_L'|)";
+  p.title = "Eqs. 17-18 against the full model: largest error in P0' and aL'";
   p.x_label = "{/Symbol a} (-)";
   p.y_label = "{/Symbol t} = {/Symbol r}/a_H (-)";
   p.log_x = p.log_y = true;
@@ -116,9 +119,9 @@ Plot envelope_map(const Envelope& e) {
 
 Plot speed_against_error(const std::vector<SpeedRow>& rows) {
   Plot p;
-  p.title = "Speed against error (error against the grid-converged full model)";
+  p.title = "Speed against error (against the grid-converged full model)";
   p.x_label = "median time per solve (s)";
-  p.y_label = "max(|error P0'|, |error a_L'|) (-)";
+  p.y_label = "largest relative error in P0' and aL' (-)";
   p.log_x = p.log_y = true;
   std::vector<std::string> models;
   for (const SpeedRow& r : rows)
@@ -126,7 +129,8 @@ Plot speed_against_error(const std::vector<SpeedRow>& rows) {
   for (const std::string& m : models) {
     Series s;
     s.label = m;
-    s.style = Series::Style::linespoints;
+    const auto n = std::count_if(rows.begin(), rows.end(), [&](const SpeedRow& r) { return r.model == m; });
+    s.style = n > 1 ? Series::Style::linespoints : Series::Style::points;  // one point has no line
     for (const SpeedRow& r : rows)
       if (r.model == m) {
         s.x.push_back(r.median_seconds);

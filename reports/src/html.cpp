@@ -19,7 +19,7 @@ th,td{border:1px solid #bbb;padding:3px 8px;text-align:right}
 th{background:#eee} td.l{text-align:left}
 .fail{background:#fdd;font-weight:bold} .pass{background:#dfd} .known{background:#ffe9b3}
 .synthetic{color:#a05a00;font-style:italic}
-figure{display:inline-block;margin:0.5em;vertical-align:top} figcaption{font-size:85%;max-width:640px}
+figure{display:inline-block;margin:0.5em;vertical-align:top;width:660px} figure img{width:100%;height:auto} figcaption{font-size:85%}
 .banner{padding:0.6em 1em;border-radius:4px;font-weight:bold}
 </style>)";
 

@@ -56,7 +56,7 @@ double median_seconds_per_call(F&& call) {
 
 Plot pressure_profiles_fig3(const FullModelOptions& base) {
   Plot p;
-  p.title = "Fig. 3: effect of roughness on the pressure (full model; rho 25 mm, E' 112 GPa, F 50 N, c1 6.27 GPa, c2 -0.23)";
+  p.title = "Fig. 3: effect of roughness on the pressure (full model)";
   p.x_label = "r (mm)";
   p.y_label = "P (MPa)";
   FullModelOptions o = base;
@@ -87,7 +87,7 @@ Plot pressure_profiles_fig3(const FullModelOptions& base) {
 
 Plot normalised_profiles_fig4(const FullModelOptions& base, const CorrelationCoefficients& c) {
   Plot p;
-  p.title = "Fig. 4: P/P0 against r/a_L: full model (lines) and Eq. 12 with its gamma (points)";
+  p.title = "Fig. 4: full model (lines) and Eq. 12 (points)";
   p.x_label = "{/Symbol x} = r/a_L (-)";
   p.y_label = "P/P_0 (-)";
   FullModelOptions o = base;
@@ -124,7 +124,7 @@ Plot normalised_profiles_fig4(const FullModelOptions& base, const CorrelationCoe
 
 Plot p0_against_alpha_fig8(const FullModelOptions& o, const CorrelationCoefficients& c) {
   Plot p;
-  p.title = "Fig. 8: P0' against alpha: Greenwood-Tripp, the full plastic model and Eq. 17";
+  p.title = "Fig. 8: Greenwood-Tripp, the full plastic model and Eq. 17";
   p.x_label = "{/Symbol a} (-)";
   p.y_label = "P_0 / P_{0,H} (-)";
   p.log_x = true;

@@ -39,7 +39,7 @@ std::string script_for(const Plot& p, const std::string& svg_path) {
   s += "set xlabel " + quote(p.x_label) + "\nset ylabel " + quote(p.y_label) + "\n";
   s += "set grid\nset key outside right top box\n";
   if (p.log_x) s += "set logscale x\nset format x '10^{%L}'\n";
-  if (p.log_y) s += "set logscale y\n";
+  if (p.log_y) s += "set logscale y\nset format y '10^{%L}'\n";
   if (!p.extra.empty()) return s + p.extra + "\n";
 
   // Inline data blocks: one per series, so the script file is self-contained.

@@ -114,8 +114,8 @@ Report build_report(const ReportRequest& request) {
   const FullModelOptions full{};
   out.figures.push_back(figure("fig8", "P0' against alpha with Greenwood-Tripp (as the paper's Fig. 8)",
                                p0_against_alpha_fig8(full, request.coefficients)));
-  out.figures.push_back(figure("fig3", "Pressure profiles for several roughnesses (Fig. 3)", pressure_profiles_fig3(full)));
-  out.figures.push_back(figure("fig4", "Normalised pressure profiles and the general profile, Eq. 12 (Fig. 4)",
+  out.figures.push_back(figure("fig3", "Pressure profiles of the full model for several roughnesses at rho 25 mm, E' 112 GPa, F 50 N, c1 6.27 GPa, c2 -0.23, with Hertz (as the paper's Fig. 3)", pressure_profiles_fig3(full)));
+  out.figures.push_back(figure("fig4", "P/P0 against r/a_L: the full model at several alpha (lines) and the compact model's general profile, Eq. 12, with its own gamma (points) (as the paper's Fig. 4)",
                                normalised_profiles_fig4(full, request.coefficients)));
   if (!d.envelope.points.empty())
     out.figures.push_back(figure("envelope", "Validity envelope of Eqs. 17-18: " + d.envelope.source,
