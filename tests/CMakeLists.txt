@@ -62,3 +62,5 @@ roughsphere_add_test(test_scenes
   LIBS roughsphere::scenes)
 roughsphere_add_test(test_cli_scene SOURCES cli/test_cli_scene.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_scene roughsphere)
+roughsphere_add_test(test_cli_bad_inputs SOURCES cli/test_cli_bad_inputs.cpp cli/run_cli.cpp LIBS)
+add_dependencies(test_cli_bad_inputs roughsphere)

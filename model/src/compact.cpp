@@ -4,6 +4,7 @@
 #include <string>
 
 #include "roughsphere/model/constants.hpp"
+#include "roughsphere/model/invalid_input.hpp"
 
 namespace roughsphere {
 
@@ -33,13 +34,13 @@ CompactResult compact_model(const ContactParameters& contact, const CompactOptio
 
   if (out.P0_ratio < c.eq18_lower_limit) {
     out.report.status = Status::outside_validity;
-    out.report.message = "P0' = " + std::to_string(out.P0_ratio) +
+    out.report.message = "P0' = " + format_number(out.P0_ratio) +
                          " is below 0.01, the smallest value Eqs. 17-18 were fitted on (alpha = " +
-                         std::to_string(alpha) + " is too rough for the compact model)";
+                         format_number(alpha) + " is too rough for the compact model)";
   } else if (!(out.gamma > -1.0) || !std::isfinite(out.kappa_m)) {
     out.report.status = Status::outside_validity;
     out.report.message = "the coefficients give a non-integrable profile (gamma = " +
-                         std::to_string(out.gamma) + ")";
+                         format_number(out.gamma) + ")";
   }
   return out;
 }

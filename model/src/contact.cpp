@@ -33,15 +33,19 @@ double lambert_fletcher_slope(double sigma_m) {
 }
 
 void validate(const ContactParameters& c) {
-  require_positive("rho_m", c.rho_m, "m");
-  require_positive("Eprime_Pa", c.Eprime_Pa, "Pa");
-  require_positive("load_N", c.load_N, "N");
+  // Plausibility bounds, far outside any engineering contact, so that a unit slip or a typo
+  // ("1e30N") is refused instead of solved: radius up to 10 km (the full model's hard-case sweep
+  // reaches tau = 1e5 at millinewtons with radii of hundreds of metres), E' from 1 kPa to 10 TPa
+  // (diamond is about 1 TPa), load up to 1 GN, slope up to 10.
+  require_in_half_open("rho_m", c.rho_m, "m", 0.0, 1e4, Open::lower);
+  require_in_range("Eprime_Pa", c.Eprime_Pa, "Pa", 1e3, 1e13);
+  require_in_half_open("load_N", c.load_N, "N", 0.0, 1e9, Open::lower);
   require_in_range("sigma_m", c.sigma_m, "m", 0.0, 1e-3);
   if (c.sigma_m >= c.rho_m)
-    throw InvalidInput("sigma_m", "sigma_m = " + std::to_string(c.sigma_m) +
-                                      " m is not smaller than rho_m = " + std::to_string(c.rho_m) +
+    throw InvalidInput("sigma_m", "sigma_m = " + format_number(c.sigma_m) +
+                                      " m is not smaller than rho_m = " + format_number(c.rho_m) +
                                       " m: the roughness must be much smaller than the radius");
-  if (c.sigma_m > 0.0) require_positive("slope", c.slope, "(dimensionless)");
+  if (c.sigma_m > 0.0) require_in_half_open("slope", c.slope, "(dimensionless)", 0.0, 10.0, Open::lower);
 }
 
 }  // namespace roughsphere

@@ -31,6 +31,8 @@ std::string with_unit(double v, std::string_view unit) {
 
 }  // namespace
 
+std::string format_number(double value) { return with_unit(value, ""); }
+
 namespace detail {
 
 void throw_not_positive(std::string_view parameter, double value, std::string_view unit) {

@@ -40,6 +40,9 @@ inline void require_in_range(std::string_view parameter, double value, std::stri
   if (!(value >= lo && value <= hi)) detail::throw_not_in_range(parameter, value, unit, lo, hi);
 }
 
+/// A number for a message, in %g style with 6 significant digits ("2.07e+100", not 100 digits).
+std::string format_number(double value);
+
 /// Throws InvalidInput unless `value` is finite and lo < value <= hi, or lo <= value < hi.
 enum class Open { lower, upper };
 void require_in_half_open(std::string_view parameter, double value, std::string_view unit,
