@@ -4,6 +4,7 @@
 
 #include "roughsphere/model/bulk_deformation.hpp"
 #include "roughsphere/model/compact.hpp"
+#include "roughsphere/model/reference_case.hpp"
 
 namespace {
 
@@ -11,7 +12,7 @@ using namespace roughsphere;
 
 // The mid-range case: rho 25 mm, E' 112 GPa, F 50 N, sigma 1 um (m from Lambert-Fletcher).
 void BM_compact_full_evaluation(benchmark::State& state) {
-  ContactParameters c{0.025, 112e9, 1e-6, 0.076, 50.0};
+  ContactParameters c = reference_contact();
   for (auto _ : state) {
     benchmark::DoNotOptimize(c);  // the inputs are opaque to the optimiser every iteration
     const CompactResult r = compact_model(c);

@@ -6,25 +6,17 @@
 #include <cmath>
 
 #include "roughsphere/model/full_model.hpp"
+#include "roughsphere/model/reference_case.hpp"
 #include "roughsphere/model/sweep.hpp"
 
 using namespace roughsphere;
 
 namespace {
 
-ContactParameters mid_case() {
-  ContactParameters c;
-  c.rho_m = 0.025;
-  c.Eprime_Pa = 112e9;
-  c.load_N = 50;
-  c.sigma_m = 1e-6;
-  c.slope = lambert_fletcher_slope(c.sigma_m);
-  return c;
-}
 
 void BM_FullPlasticMidCase(benchmark::State& state) {
-  const ContactParameters c = mid_case();
-  const MicrohardnessParameters h{6.27e9, -0.23};
+  const ContactParameters c = reference_contact();
+  const MicrohardnessParameters h = reference_hardness;
   solve_plastic(c, h);  // builds and caches the grid's operator: not part of a solve
   int iterations = 0, nodes = 0;
   for (auto _ : state) {
@@ -40,7 +32,7 @@ void BM_FullPlasticMidCase(benchmark::State& state) {
 BENCHMARK(BM_FullPlasticMidCase)->Unit(benchmark::kMicrosecond);
 
 void BM_GreenwoodTrippMidCase(benchmark::State& state) {
-  const ContactParameters c = mid_case();
+  const ContactParameters c = reference_contact();
   const GreenwoodTrippParameters mu{static_cast<double>(state.range(0))};
   solve_greenwood_tripp(c, mu);
   for (auto _ : state) {

@@ -14,22 +14,15 @@
 #include <utility>
 
 #include "roughsphere/model/full_model.hpp"
+#include "roughsphere/model/reference_case.hpp"
 
 using namespace roughsphere;
 
 namespace {
 
-ContactParameters contact(double sigma_m) {
-  ContactParameters c;
-  c.rho_m = 0.025;
-  c.Eprime_Pa = 112e9;
-  c.load_N = 50;
-  c.sigma_m = sigma_m;
-  c.slope = lambert_fletcher_slope(sigma_m);
-  return c;
-}
+ContactParameters contact(double sigma_m) { return reference_contact(sigma_m); }
 
-const MicrohardnessParameters steel{6.27e9, -0.23};
+const MicrohardnessParameters steel = reference_hardness;
 
 // Plastic (mu = 0) or Greenwood-Tripp (mu > 0) at sigma, on a grid of `intervals` (0: default).
 FullModelResult solve(double sigma_m, double mu, int intervals) {

@@ -160,13 +160,19 @@ void write_bool_attribute(H5::H5Object& object, const std::string& name, bool va
   a.write(type, &v);
 }
 
+/// The C strings of `values` (valid while `values` lives), as HDF5's variable-length writes want.
+std::vector<const char*> c_strings(const std::vector<std::string>& values) {
+  std::vector<const char*> pointers;
+  for (const auto& v : values) pointers.push_back(v.c_str());
+  return pointers;
+}
+
 void write_string_array_attribute(H5::H5Object& object, const std::string& name,
                                   const std::vector<std::string>& values) {
   const H5::StrType type = utf8_string_type();
   const hsize_t n = values.size();
   H5::DataSpace space(1, &n);
-  std::vector<const char*> pointers;
-  for (const auto& v : values) pointers.push_back(v.c_str());
+  const std::vector<const char*> pointers = c_strings(values);
   H5::Attribute a = object.createAttribute(name, type, space);
   a.write(type, pointers.data());
 }
@@ -190,8 +196,7 @@ void write_string_dataset(H5::Group& group, const std::string& name,
   const H5::StrType type = utf8_string_type();
   const hsize_t n = values.size();
   H5::DataSpace space(1, &n);
-  std::vector<const char*> pointers;
-  for (const auto& v : values) pointers.push_back(v.c_str());
+  const std::vector<const char*> pointers = c_strings(values);
   H5::DataSet d = group.createDataSet(name, type, space, untimed_dataset_plist());
   if (n > 0) d.write(pointers.data(), type);
 }

@@ -8,21 +8,19 @@
 
 #include "roughsphere/model/compact.hpp"
 #include "roughsphere/model/hertz.hpp"
+#include "roughsphere/model/reference_case.hpp"
 
 namespace roughsphere::reports {
 namespace {
 
 // The mid-range case; the figures vary one thing at a time around it.
-constexpr double kRho_m = 0.025, kEprime_Pa = 112e9, kLoad_N = 50.0;
-const MicrohardnessParameters kSteel304{6.27e9, -0.23};
+const MicrohardnessParameters kSteel304 = reference_hardness;
 
-ContactParameters with_sigma(double sigma_m) {
-  return {kRho_m, kEprime_Pa, sigma_m, sigma_m > 0 ? lambert_fletcher_slope(sigma_m) : 0.0, kLoad_N};
-}
+ContactParameters with_sigma(double sigma_m) { return reference_contact(sigma_m); }
 
 ContactParameters with_alpha(double alpha) {
   const HertzResult h = hertz(with_sigma(0.0));
-  return with_sigma(alpha * h.a_H_m * h.a_H_m / kRho_m);
+  return with_sigma(alpha * h.a_H_m * h.a_H_m / reference_rho_m);
 }
 
 std::vector<double> log_space(double lo, double hi, int n) {

@@ -9,6 +9,7 @@
 #include "roughsphere/model/constants.hpp"
 #include "roughsphere/model/full_model.hpp"
 #include "roughsphere/model/invalid_input.hpp"
+#include "roughsphere/model/reference_case.hpp"
 
 using namespace roughsphere;
 using roughsphere::test::contact_from_alpha;
@@ -16,16 +17,7 @@ using roughsphere::test::contact_from_groups;
 
 namespace {
 
-ContactParameters mid_case() {  // the issue's mid-range case
-  ContactParameters c;
-  c.rho_m = 0.025;
-  c.Eprime_Pa = 112e9;
-  c.load_N = 50;
-  c.sigma_m = 1e-6;
-  c.slope = lambert_fletcher_slope(c.sigma_m);
-  return c;
-}
-const MicrohardnessParameters steel{6.27e9, -0.23};
+const MicrohardnessParameters steel = reference_hardness;
 
 bool all_finite(const FullModelResult& r) {
   for (double v : {r.P0_Pa, r.P0_ratio, r.a_L_m, r.a_L_ratio, r.gamma, r.omega_b_center_m,
@@ -38,7 +30,7 @@ bool all_finite(const FullModelResult& r) {
 }  // namespace
 
 TEST_CASE("mid-range plastic case: converged, balanced, consistent outputs", "[full][solver]") {
-  const ContactParameters c = mid_case();
+  const ContactParameters c = reference_contact();
   FullModelOptions o;
   o.profiles = true;
   const FullModelResult r = solve_plastic(c, steel, o);
@@ -80,7 +72,7 @@ TEST_CASE("Hertz limit: P0' and a_L' go to 1 and the profile to Hertz's as sigma
   std::printf("  %10s %10s %12s %12s %14s\n", "sigma_m", "alpha", "P0'-1", "a_L'-1", "max|P-P_H|/P0_H");
   double previous_P = 1.0, previous_a = 1.0;
   for (double sigma : {1e-7, 1e-8, 1e-9, 1e-10}) {
-    ContactParameters c = mid_case();
+    ContactParameters c = reference_contact();
     c.sigma_m = sigma;
     c.slope = lambert_fletcher_slope(sigma);
     FullModelOptions o;
@@ -163,7 +155,7 @@ TEST_CASE("softening region: a solution below lambda* is outside validity, never
 }
 
 TEST_CASE("invalid options and inputs are named", "[full][solver]") {
-  const ContactParameters c = mid_case();
+  const ContactParameters c = reference_contact();
   FullModelOptions o;
   o.tolerance = 0.5;
   CHECK_THROWS_WITH(solve_plastic(c, steel, o), Catch::Contains("tolerance"));
