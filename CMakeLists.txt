@@ -15,17 +15,28 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" ROUGHSPHERE_TOP_LEVEL)
 option(ROUGHSPHERE_BUILD_TESTS "Build the Catch2 test suite" ${ROUGHSPHERE_TOP_LEVEL})
 option(ROUGHSPHERE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${ROUGHSPHERE_TOP_LEVEL})
-option(ROUGHSPHERE_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+option(ROUGHSPHERE_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang; implies address,undefined)" OFF)
 set(ROUGHSPHERE_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 
-if(ROUGHSPHERE_FUZZ)
-  # Instrument every library for coverage so the fuzzer sees into the code it feeds.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+# The fuzzers need AddressSanitizer to see memory errors; one clang build with
+# -DROUGHSPHERE_FUZZ=ON therefore serves both the sanitized test suite and the fuzzers.
+if(ROUGHSPHERE_FUZZ AND NOT ROUGHSPHERE_SANITIZE)
+  set(ROUGHSPHERE_SANITIZE "address,undefined")
 endif()
 if(ROUGHSPHERE_SANITIZE)
-  add_compile_options(-fsanitize=${ROUGHSPHERE_SANITIZE} -fno-omit-frame-pointer)
+  # -fno-sanitize-recover: an undefined-behaviour report fails the test instead of scrolling by.
+  # -gline-tables-only: file:line in the reports at a fraction of the cost of full debug info.
+  add_compile_options(-fsanitize=${ROUGHSPHERE_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=${ROUGHSPHERE_SANITIZE})
+endif()
+if(ROUGHSPHERE_FUZZ)
+  # Coverage instrumentation in every library, so the fuzzer sees into the code it feeds; only the
+  # harnesses link libFuzzer's main (fuzz/CMakeLists.txt).
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROUGHSPHERE_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Project-wide warnings, applied to our own targets only.

@@ -3,8 +3,7 @@
 # and run e.g. build-fuzz/bin/fuzz_units -max_total_time=60 fuzz/corpus/units
 function(roughsphere_add_fuzzer name)
   add_executable(${name} ${ARGN})
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
 roughsphere_add_fuzzer(fuzz_units fuzz_units.cpp)
