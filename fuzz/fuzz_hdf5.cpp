@@ -1,0 +1,42 @@
+// libFuzzer harness: the HDF5 readers' public path, datasets::read_data_file and
+// datasets::read_sweep_table with the DEFAULT ReadOptions (isolate = true: each file is first
+// read in a forked child, so the HDF5 C library's own crashes and hangs on corrupt files become a
+// DataError; see read_options.hpp), fed the same bytes. Property: each reader either returns
+// content that passes its own validation (validation_errors empty: finite, physical values in SI)
+// or throws DataError naming the file; never a crash, a hang, or another exception.
+//
+// A crash or sanitizer report inside the child is, by design, turned into a DataError (its stderr
+// is silenced), but libFuzzer's death callback still writes an artifact from the child: the
+// fuzz script treats any artifact as a finding, so such reports are not lost.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_input_file.hpp"
+#include "roughsphere/datasets/data_error.hpp"
+#include "roughsphere/datasets/dataset.hpp"
+#include "roughsphere/datasets/store.hpp"
+#include "roughsphere/datasets/sweep_table.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace roughsphere;
+  using fuzz::require;
+  const auto path = fuzz::write_input("input.h5", data, size);
+  try {
+    const datasets::DataFile f = datasets::read_data_file(path);
+    require(f.path == path.string(), "a data file names its path");
+    for (const datasets::DataSet& s : f.sets)
+      require(datasets::validation_errors(s).empty(), "every set read is valid");
+  } catch (const datasets::DataError& e) {
+    require(e.file() == path.string(), "a DataError names the file");
+    require(!e.detail().empty(), "a DataError says what is wrong");
+  }
+  try {
+    const datasets::SweepTable t = datasets::read_sweep_table(path);
+    require(datasets::validation_errors(t).empty(), "a sweep table read is valid");
+  } catch (const datasets::DataError& e) {
+    require(e.file() == path.string(), "a DataError names the file");
+    require(!e.detail().empty(), "a DataError says what is wrong");
+  }
+  return 0;
+}
