@@ -64,3 +64,6 @@ roughsphere_add_test(test_cli_scene SOURCES cli/test_cli_scene.cpp cli/run_cli.c
 add_dependencies(test_cli_scene roughsphere)
 roughsphere_add_test(test_cli_bad_inputs SOURCES cli/test_cli_bad_inputs.cpp cli/run_cli.cpp LIBS)
 add_dependencies(test_cli_bad_inputs roughsphere)
+
+# --- fuzz harnesses replayed over their corpus and regression inputs (hardening) ---
+add_subdirectory(fuzz)
