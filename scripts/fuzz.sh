@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer harness (BUILD_DIR/bin/fuzz_*) for a bounded time, one after another, each
+# on a COPY of its seed corpus and regression inputs (fuzz/corpus/<name>, fuzz/regressions/<name>),
+# so the repository is never modified. Prints the executions and the result per harness and exits
+# non-zero when any harness found a crash, a leak, a timeout or an out-of-memory, printing where
+# the offending input was kept.
+#
+# usage: scripts/fuzz.sh BUILD_DIR SECONDS_PER_HARNESS [NAME...]
+#   BUILD_DIR   a build configured with CC=clang CXX=clang++ -DROUGHSPHERE_FUZZ=ON
+#   NAME        run only these harnesses (e.g. csv_import scene); default: every fuzz_* binary
+# Environment: ROUGHSPHERE_FUZZ_WORK=DIR keeps the working corpora and artifacts there (created if
+# needed) instead of a fresh temporary directory that is removed when every harness passed.
+set -euo pipefail
+
+if [[ $# -lt 2 ]] || ! [[ $2 =~ ^[0-9]+$ ]] || [[ $2 -eq 0 ]]; then
+  echo "usage: $0 BUILD_DIR SECONDS_PER_HARNESS [NAME...]" >&2
+  exit 2
+fi
+repo=$(cd "$(dirname "$0")/.." && pwd)
+build=$(cd "$1" && pwd)
+seconds=$2
+shift 2
+
+if [[ $# -gt 0 ]]; then
+  binaries=()
+  for name in "$@"; do binaries+=("$build/bin/fuzz_$name"); done
+else
+  shopt -s nullglob
+  binaries=("$build"/bin/fuzz_*)
+  shopt -u nullglob
+fi
+if [[ ${#binaries[@]} -eq 0 ]]; then
+  echo "fuzz.sh: no fuzz_* binaries in $build/bin (configure with -DROUGHSPHERE_FUZZ=ON and build)" >&2
+  exit 2
+fi
+for bin in "${binaries[@]}"; do
+  [[ -x $bin ]] || { echo "fuzz.sh: $bin is not built" >&2; exit 2; }
+done
+
+if [[ -n ${ROUGHSPHERE_FUZZ_WORK:-} ]]; then
+  work=$ROUGHSPHERE_FUZZ_WORK
+  mkdir -p "$work"
+  keep=1
+else
+  work=$(mktemp -d "${TMPDIR:-/tmp}/roughsphere-fuzz.XXXXXX")
+  keep=0
+fi
+
+failed=0
+summary=()
+for bin in "${binaries[@]}"; do
+  name=$(basename "$bin")
+  name=${name#fuzz_}
+  corpus=$work/$name/corpus
+  artifacts=$work/$name/artifacts
+  log=$work/$name/fuzz.log
+  rm -rf "${work:?}/$name"
+  mkdir -p "$corpus" "$artifacts"
+  # The seeds and the regression inputs, copied flat (libFuzzer adds its finds to this directory).
+  for dir in "$repo/fuzz/corpus/$name" "$repo/fuzz/regressions/$name"; do
+    if [[ -d $dir ]]; then
+      find "$dir" -type f -exec cp {} "$corpus/" \;
+    fi
+  done
+
+  options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+           -artifact_prefix="$artifacts/")
+  if [[ $name == hdf5 ]]; then
+    # The seeds are whole HDF5 files (up to about 140 KB). Each input is read in a forked child
+    # first, and the library itself stops a child still reading after ReadOptions::timeout_seconds
+    # (60 s) and reports a DataError: libFuzzer's timeout must lie above that, or the library's
+    # documented containment of an HDF5 hang would be reported as a hang of ours.
+    options+=(-max_len=160000 -timeout=75)
+  fi
+
+  echo "=== fuzz_$name: $seconds s, corpus $(find "$corpus" -type f | wc -l) files"
+  status=0
+  "$bin" "${options[@]}" "$corpus" >"$log" 2>&1 || status=$?
+
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  # Any artifact is a finding, even when libFuzzer exited 0: the HDF5 readers probe each file in
+  # a forked child, and a sanitizer report there writes its artifact from the child. slow-unit-*
+  # files are reported but are not failures.
+  findings=$(find "$artifacts" -type f ! -name 'slow-unit-*' | sort)
+  slow=$(find "$artifacts" -type f -name 'slow-unit-*' | wc -l)
+  if [[ $status -ne 0 || -n $findings ]]; then
+    result="FAILED (exit $status)"
+    failed=1
+    echo "fuzz_$name FAILED (exit $status); log: $log"
+    grep -E '^(==[0-9]+==ERROR|SUMMARY|roughsphere fuzz:|ALARM|.*deadly signal)' "$log" | head -20 || true
+    for f in $findings; do echo "  input kept: $f"; done
+    [[ -n $findings ]] || echo "  (no artifact: see the log)"
+  else
+    result="ok"
+  fi
+  [[ $slow -eq 0 ]] || result="$result, $slow slow unit(s) in $artifacts"
+  line=$(printf '%-12s %10s execs %8s exec/s  %s' "$name" "${execs:-?}" "${rate:-?}" "$result")
+  echo "$line"
+  summary+=("$line")
+done
+
+echo "=== summary ($seconds s per harness)"
+printf '%s\n' "${summary[@]}"
+if [[ $failed -ne 0 ]]; then
+  echo "fuzz.sh: findings kept in $work"
+  exit 1
+fi
+if [[ $keep -eq 0 ]]; then
+  rm -rf "$work"
+else
+  echo "fuzz.sh: working corpora in $work"
+fi
