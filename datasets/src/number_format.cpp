@@ -60,6 +60,10 @@ std::optional<double> parse_scaled_decimal(std::string_view text, double factor)
     if (!exp_text.empty() && exp_text.front() == '+') exp_text.remove_prefix(1);
     const auto [end, ec] = std::from_chars(exp_text.data(), exp_text.data() + exp_text.size(), exponent);
     if (ec != std::errc() || end != exp_text.data() + exp_text.size()) return *plain * factor;
+    // A number that parsed with an exponent this large ("0e9223372036854775807") is zero or has
+    // as many digits as its exponent: exponent + k must not overflow, one rounding more is fine.
+    constexpr long max_exponent = 1000000;
+    if (exponent > max_exponent || exponent < -max_exponent) return *plain * factor;
   }
   const std::string shifted = std::string(mantissa) + "e" + std::to_string(exponent + *k);
   const std::optional<double> v = parse_plain(shifted);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <utility>
@@ -57,16 +58,30 @@ const UnitEntry* lookup(std::string_view unit, Dimension d) {
   return nullptr;
 }
 
+/// Beyond this decimal exponent a number is scaled by multiplication (see below).
+constexpr long max_decimal_exponent = 1000000;
+
 /// The number text [first, last) times factor = 10^k, rounded once: the decimal exponent is moved
 /// before parsing ("0.81" mm -> "0.81e-3" m), because 0.81 * 1e-3 rounds twice and misses the
 /// double nearest 0.00081.
-double scaled_by_power_of_ten(const std::string& quoted, const char* first, const char* last, double factor) {
+/// `plain` is the number's own value, already parsed from the same text.
+double scaled_by_power_of_ten(const std::string& quoted, const char* first, const char* last,
+                              double plain, double factor) {
   const long k = std::lround(std::log10(factor));
   std::string text(first, last);
   long exponent = 0;
   const std::size_t e = text.find_first_of("eE");
   if (e != std::string::npos) {
+    errno = 0;
     exponent = std::strtol(text.c_str() + e + 1, nullptr, 10);
+    // A number that parsed with an exponent this large ("0e9223372036854775807") is zero or has
+    // as many digits as its exponent: the exponent + k below must not overflow, and one rounding
+    // more does not matter there.
+    if (errno == ERANGE || exponent > max_decimal_exponent || exponent < -max_decimal_exponent) {
+      const double value = plain * factor;
+      if (!std::isfinite(value)) throw UnitError(quoted + " is out of the range of a double");
+      return value;
+    }
     text.resize(e);
   }
   text += "e" + std::to_string(exponent + k);
@@ -136,7 +151,8 @@ double parse_quantity(std::string_view text, Dimension d) {
   if (d == Dimension::dimensionless)
     throw UnitError(quoted + " carries a unit '" + std::string(unit) +
                     "' but a dimensionless number was expected");
-  if (const UnitEntry* e = lookup(unit, d)) return scaled_by_power_of_ten(quoted, first, end, e->factor);
+  if (const UnitEntry* e = lookup(unit, d))
+    return scaled_by_power_of_ten(quoted, first, end, value, e->factor);
   throw UnitError(quoted + " has an unknown unit '" + std::string(unit) + "' for a " +
                   describe(d) + "; accepted (case-sensitive): " + accepted_units(d));
 }
