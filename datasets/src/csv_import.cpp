@@ -78,6 +78,8 @@ std::vector<Line> content_lines(const std::filesystem::path& path) {
   return lines;
 }
 
+const char* si_unit(units::Dimension d) { return d == units::Dimension::force ? "N" : "m"; }
+
 std::optional<double> parse_number(const std::string& cell) { return parse_scaled_decimal(cell, 1.0); }
 
 // Checks and stores one cell's value (in the file's unit) into the table, converted to SI.
@@ -95,8 +97,16 @@ void store_value(PointTable& table, const ColumnLabel& column, const std::string
   } else if (*v <= 0.0) {
     throw DataError(file, line, value + " must be > 0");
   }
+  // The value must survive the conversion to SI: "1e306 kN" overflows to inf and "1e-320 nm"
+  // underflows to 0 (or to a subnormal that has lost its digits).
+  const double si = parse_scaled_decimal(cell, column.factor_to_SI).value_or(0.0);
+  const bool representable = std::isfinite(si) && (si == 0.0 ? *v == 0.0 : std::isnormal(si));
+  if (!representable)
+    throw DataError(file, line, value + " is out of range once converted to SI (" +
+                                    shortest_repr(si) + " " + si_unit(info(column.quantity).dimension) +
+                                    ")");
   std::vector<double>& values = table.*(info(column.quantity).field);
-  values.push_back(*parse_scaled_decimal(cell, column.factor_to_SI));
+  values.push_back(si);
 }
 
 void require_quantities(const std::vector<ColumnLabel>& columns, const std::string& file,

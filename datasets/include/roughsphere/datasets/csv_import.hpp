@@ -42,7 +42,8 @@ std::string accepted_column_names();
 /// per point. Requires `load` and at least one of `contact_radius`, `compliance`; an uncertainty
 /// column needs its quantity. Refuses (file:line): missing or duplicate columns, unknown names or
 /// units, rows with the wrong number of cells, empty or non-numeric cells, non-finite values,
-/// loads or measurements <= 0, negative uncertainties, no rows.
+/// loads or measurements <= 0, negative uncertainties, values that overflow or underflow once
+/// converted to SI ("1e306 kN", "1e-320 nm"), no rows.
 PointTable read_points_csv(const std::filesystem::path& path);
 
 /// Reads WebPlotDigitizer's CSV export ("x,y" per line; leading non-numeric header lines, such as
