@@ -19,6 +19,7 @@ add_library(roughsphere_datasets
   src/csv_import.cpp
   src/csv_export.cpp
   src/metadata.cpp
+  src/toml_nesting.cpp
   src/portable_random.cpp
   src/generator.cpp
   src/synthetic_families.cpp

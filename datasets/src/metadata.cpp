@@ -3,10 +3,14 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <toml.hpp>
 
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/number_format.hpp"
+#include "roughsphere/datasets/toml_nesting.hpp"
 #include "roughsphere/units/units.hpp"
 
 namespace roughsphere::datasets {
@@ -126,9 +130,18 @@ ImportMetadata read_metadata_toml(const std::filesystem::path& path) {
   meta.file = path.string();
   const std::string& file = meta.file;
   if (!std::filesystem::is_regular_file(path)) throw DataError(file, 0, "no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(file, 0, "cannot open for reading");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw DataError(file, 0, "read error");
+  // toml11 recurses once per nesting level and would overflow the stack on a deeply nested file.
+  if (const std::size_t line = toml_line_nesting_beyond(text))
+    throw DataError(file, line, "nested more than " + std::to_string(toml_nesting_limit) +
+                                    " levels deep (arrays, inline tables, dotted keys): not a metadata file");
   toml::value root;
   try {
-    root = toml::parse(path.string());
+    std::istringstream stream(text);
+    root = toml::parse(stream, file);
   } catch (const toml::syntax_error& e) {
     std::string what = e.what();
     const auto nl = what.find('\n');

@@ -2,10 +2,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <toml.hpp>
+
+#include "roughsphere/datasets/toml_nesting.hpp"
 
 namespace roughsphere::reports {
 
@@ -33,11 +37,18 @@ bool same_key(const GateRow& a, const GateRow& b) {
 }  // namespace
 
 GateTable merge_gates_file(const GateTable& base, const std::string& path) {
-  std::ifstream probe(path);
-  if (!probe) throw std::runtime_error(path + ": cannot open the gates file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the gates file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // toml11 recurses once per nesting level and would overflow the stack on a deeply nested file.
+  if (const std::size_t line = datasets::toml_line_nesting_beyond(text))
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": nested more than " +
+                             std::to_string(datasets::toml_nesting_limit) +
+                             " levels deep (arrays, inline tables, dotted keys): not a gates file");
   toml::value file;
   try {
-    file = toml::parse(path);
+    std::istringstream stream(text);
+    file = toml::parse(stream, path);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a valid TOML file: " + e.what());
   }

@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "roughsphere/datasets/toml_nesting.hpp"
 
 namespace roughsphere::scenes {
 
@@ -90,12 +94,18 @@ bool TableReader::boolean(const std::string& key) const {
 }
 
 toml::value parse_toml_file(const std::string& path) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw SceneError(path, 0, "(file)", "cannot be opened");
-  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path, 0, "(file)", "cannot be opened");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw SceneError(path, 0, "(file)", "read error");
+  // toml11 recurses once per nesting level and would overflow the stack on a deeply nested file.
+  if (const std::size_t line = datasets::toml_line_nesting_beyond(text))
+    throw SceneError(path, line, "(syntax)",
+                     "nested more than " + std::to_string(datasets::toml_nesting_limit) +
+                         " levels deep (arrays, inline tables, dotted keys): not a scene or materials file");
   try {
-    return toml::parse(path);
+    std::istringstream stream(text);
+    return toml::parse(stream, path);
   } catch (const toml::syntax_error& e) {
     const std::string what = e.what();
     throw SceneError(path, e.location().line(), "(syntax)", "TOML syntax error: " + what.substr(0, what.find('\n')));
