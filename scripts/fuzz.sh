@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer harness (BUILD_DIR/bin/fuzz_*) for a bounded time, one after another, each
 # on a COPY of its seed corpus and regression inputs (fuzz/corpus/<name>, fuzz/regressions/<name>),
-# so the repository is never modified. Prints the executions and the result per harness and exits
-# non-zero when any harness found a crash, a leak, a timeout or an out-of-memory, printing where
-# the offending input was kept.
+# so the repository is never modified, and with its dictionary fuzz/dict/<name>.dict if any.
+# Prints the executions and the result per harness and exits non-zero when any harness found a
+# crash, a leak, a timeout or an out-of-memory, printing where the offending input was kept.
 #
 # usage: scripts/fuzz.sh BUILD_DIR SECONDS_PER_HARNESS [NAME...]
 #   BUILD_DIR   a build configured with CC=clang CXX=clang++ -DROUGHSPHERE_FUZZ=ON
@@ -65,6 +65,9 @@ for bin in "${binaries[@]}"; do
 
   options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
            -artifact_prefix="$artifacts/")
+  if [[ -f $repo/fuzz/dict/$name.dict ]]; then
+    options+=(-dict="$repo/fuzz/dict/$name.dict")
+  fi
   if [[ $name == hdf5 ]]; then
     # The seeds are whole HDF5 files (up to about 140 KB). Each input is read in a forked child
     # first, and the library itself stops a child still reading after ReadOptions::timeout_seconds

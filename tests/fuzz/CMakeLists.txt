@@ -13,3 +13,8 @@ foreach(harness IN LISTS ROUGHSPHERE_FUZZ_HARNESSES)
                    ${PROJECT_SOURCE_DIR}/fuzz/regressions/${harness})
   set_tests_properties(fuzz_replay_${harness} PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()
+
+# The bugs found by the fuzzers and while writing the harnesses, checked by their error messages
+# (file, line, wording).
+roughsphere_add_test(test_fuzz_findings SOURCES test_fuzz_findings.cpp
+  LIBS roughsphere::datasets roughsphere::scenes roughsphere::reports roughsphere::units)
