@@ -19,7 +19,7 @@ add_library(roughsphere_datasets
   src/csv_import.cpp
   src/csv_export.cpp
   src/metadata.cpp
-  src/toml_nesting.cpp
+  src/toml_guard.cpp
   src/portable_random.cpp
   src/generator.cpp
   src/synthetic_families.cpp

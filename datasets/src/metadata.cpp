@@ -10,7 +10,7 @@
 
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/number_format.hpp"
-#include "roughsphere/datasets/toml_nesting.hpp"
+#include "roughsphere/datasets/toml_guard.hpp"
 #include "roughsphere/units/units.hpp"
 
 namespace roughsphere::datasets {
@@ -134,10 +134,8 @@ ImportMetadata read_metadata_toml(const std::filesystem::path& path) {
   if (!in) throw DataError(file, 0, "cannot open for reading");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw DataError(file, 0, "read error");
-  // toml11 recurses once per nesting level and would overflow the stack on a deeply nested file.
-  if (const std::size_t line = toml_line_nesting_beyond(text))
-    throw DataError(file, line, "nested more than " + std::to_string(toml_nesting_limit) +
-                                    " levels deep (arrays, inline tables, dotted keys): not a metadata file");
+  // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
+  if (const auto problem = toml_guard_problem(text)) throw DataError(file, problem->line, problem->message);
   toml::value root;
   try {
     std::istringstream stream(text);

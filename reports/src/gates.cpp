@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <toml.hpp>
 
-#include "roughsphere/datasets/toml_nesting.hpp"
+#include "roughsphere/datasets/toml_guard.hpp"
 
 namespace roughsphere::reports {
 
@@ -40,11 +40,9 @@ GateTable merge_gates_file(const GateTable& base, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the gates file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // toml11 recurses once per nesting level and would overflow the stack on a deeply nested file.
-  if (const std::size_t line = datasets::toml_line_nesting_beyond(text))
-    throw std::runtime_error(path + ":" + std::to_string(line) + ": nested more than " +
-                             std::to_string(datasets::toml_nesting_limit) +
-                             " levels deep (arrays, inline tables, dotted keys): not a gates file");
+  // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
+  if (const auto problem = datasets::toml_guard_problem(text))
+    throw std::runtime_error(path + ":" + std::to_string(problem->line) + ": " + problem->message);
   toml::value file;
   try {
     std::istringstream stream(text);

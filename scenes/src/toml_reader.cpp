@@ -5,7 +5,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "roughsphere/datasets/toml_nesting.hpp"
+#include "roughsphere/datasets/toml_guard.hpp"
 
 namespace roughsphere::scenes {
 
@@ -98,11 +98,9 @@ toml::value parse_toml_file(const std::string& path) {
   if (!in) throw SceneError(path, 0, "(file)", "cannot be opened");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw SceneError(path, 0, "(file)", "read error");
-  // toml11 recurses once per nesting level and would overflow the stack on a deeply nested file.
-  if (const std::size_t line = datasets::toml_line_nesting_beyond(text))
-    throw SceneError(path, line, "(syntax)",
-                     "nested more than " + std::to_string(datasets::toml_nesting_limit) +
-                         " levels deep (arrays, inline tables, dotted keys): not a scene or materials file");
+  // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
+  if (const auto problem = datasets::toml_guard_problem(text))
+    throw SceneError(path, problem->line, "(syntax)", problem->message);
   try {
     std::istringstream stream(text);
     return toml::parse(stream, path);

@@ -11,7 +11,7 @@
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/metadata.hpp"
 #include "roughsphere/datasets/number_format.hpp"
-#include "roughsphere/datasets/toml_nesting.hpp"
+#include "roughsphere/datasets/toml_guard.hpp"
 #include "roughsphere/reports/gates.hpp"
 #include "roughsphere/scenes/materials.hpp"
 #include "roughsphere/scenes/scene.hpp"
@@ -102,6 +102,49 @@ TEST_CASE("TOML nesting is measured outside strings and comments", "[fuzz][toml]
                            "datasets/examples/example-wpd.toml"}) {
     INFO(file);
     CHECK(toml_line_nesting_beyond(slurp(shipped(file)), 8) == 0);
+    CHECK(datasets::first_line_not_utf8(slurp(shipped(file))) == 0);
+  }
+}
+
+TEST_CASE("UTF-8 is checked as RFC 3629 defines it", "[fuzz][toml]") {
+  using datasets::first_line_not_utf8;
+  CHECK(first_line_not_utf8("") == 0);
+  CHECK(first_line_not_utf8("a = '\xC2\xB5m \xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 \xF4\x8F\xBF\xBF'\n") == 0);
+  CHECK(first_line_not_utf8("\xEF\xBB\xBF" "a = 1\n") == 0);  // a byte-order mark is UTF-8
+  CHECK(first_line_not_utf8("a = 1\nb = '\xCC'\n") == 2);    // lone lead byte
+  CHECK(first_line_not_utf8("\n\n\x80") == 3);               // lone continuation byte
+  CHECK(first_line_not_utf8("\xC0\x80") == 1);               // overlong NUL
+  CHECK(first_line_not_utf8("\xE0\x9F\xBF") == 1);           // overlong 3-byte form
+  CHECK(first_line_not_utf8("\xED\xA0\x80") == 1);           // UTF-16 surrogate
+  CHECK(first_line_not_utf8("\xF4\x90\x80\x80") == 1);       // above U+10FFFF
+  CHECK(first_line_not_utf8("\xF5\x80\x80\x80") == 1);
+  CHECK(first_line_not_utf8("ok\n\xE2\x82") == 2);           // cut short at the end
+}
+
+TEST_CASE("invalid UTF-8 is refused before toml11 reads out of bounds", "[fuzz][toml]") {
+  // toml11 3.7.1 (Debian 12) reads past its buffer when it reports invalid UTF-8 in a literal
+  // string (ToruNiina/toml11#199); fuzz_scene found it as the 3 bytes '\xCC'.
+  test::TempDir dir;
+  const auto path = dir / "bad.toml";
+  const scenes::MaterialTable materials = scenes::read_material_table(shipped("scenes/materials.toml"));
+  struct Case {
+    const char* text;
+    std::size_t line;
+  };
+  for (const Case& c : {Case{"'\xCC'", 1}, Case{"description = '''\n\xCC'''\n", 2}, Case{"# \xCC\n", 1}}) {
+    test::write_text(path, c.text);
+    try {
+      scenes::read_scene(path.string(), materials);
+      FAIL("a scene with invalid UTF-8 was read");
+    } catch (const scenes::SceneError& e) {
+      INFO(e.what());
+      CHECK(e.file() == path.string());
+      CHECK(e.line() == c.line);
+      CHECK_THAT(e.what(), Contains("not UTF-8"));
+    }
+    expect_data_error([&] { datasets::read_metadata_toml(path); }, path, c.line, "not UTF-8");
+    CHECK_THROWS_WITH(reports::merge_gates_file(reports::default_gates(), path.string()),
+                      StartsWith(path.string() + ":" + std::to_string(c.line) + ": not UTF-8"));
   }
 }
 

@@ -1,4 +1,4 @@
-#include "roughsphere/datasets/toml_nesting.hpp"
+#include "roughsphere/datasets/toml_guard.hpp"
 
 namespace roughsphere::datasets {
 namespace {
@@ -80,6 +80,44 @@ std::size_t toml_line_nesting_beyond(std::string_view text, std::size_t limit) {
     c.advance();
   }
   return 0;
+}
+
+std::size_t first_line_not_utf8(std::string_view text) {
+  std::size_t line = 1;
+  auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  auto continuation = [&](std::size_t k, unsigned char lo = 0x80, unsigned char hi = 0xBF) {
+    return k < text.size() && byte(k) >= lo && byte(k) <= hi;
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char b = byte(i);
+    std::size_t length = 0;
+    if (b < 0x80) {
+      length = 1;
+    } else if (b >= 0xC2 && b <= 0xDF) {
+      length = continuation(i + 1) ? 2 : 0;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      // E0: no overlong forms (A0..BF); ED: no UTF-16 surrogates (80..9F).
+      const unsigned char lo = b == 0xE0 ? 0xA0 : 0x80, hi = b == 0xED ? 0x9F : 0xBF;
+      length = continuation(i + 1, lo, hi) && continuation(i + 2) ? 3 : 0;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      // F0: no overlong forms (90..BF); F4: nothing above U+10FFFF (80..8F).
+      const unsigned char lo = b == 0xF0 ? 0x90 : 0x80, hi = b == 0xF4 ? 0x8F : 0xBF;
+      length = continuation(i + 1, lo, hi) && continuation(i + 2) && continuation(i + 3) ? 4 : 0;
+    }
+    if (length == 0) return line;
+    if (b == '\n') ++line;
+    i += length;
+  }
+  return 0;
+}
+
+std::optional<TomlTextProblem> toml_guard_problem(std::string_view text) {
+  if (const std::size_t line = first_line_not_utf8(text))
+    return TomlTextProblem{line, "not UTF-8 (a TOML file must be UTF-8 throughout)"};
+  if (const std::size_t line = toml_line_nesting_beyond(text))
+    return TomlTextProblem{line, "nested more than " + std::to_string(toml_nesting_limit) +
+                                     " levels deep (arrays, inline tables, dotted keys)"};
+  return std::nullopt;
 }
 
 }  // namespace roughsphere::datasets
