@@ -1,6 +1,7 @@
 #include "roughsphere/scenes/toml_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -22,6 +23,33 @@ void TableReader::fail_here(const std::string& key, const std::string& message) 
   throw SceneError(file_, line(), key_path(key), message);
 }
 
+namespace {
+// A key as TOML would spell it: bare when it can be (flat_slope), else quoted with escapes ("" for
+// the empty key, "a b", "tab\u0009"), so that an error always names a visible key.
+std::string spelt_key(const std::string& key) {
+  bool bare = !key.empty();
+  for (const char ch : key)
+    bare = bare && ((ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+                    ch == '_' || ch == '-');
+  if (bare) return key;
+  std::string out = "\"";
+  for (const char ch : key) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (byte < 0x20 || byte == 0x7F) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04X", static_cast<unsigned>(byte));
+      out += escaped;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+}  // namespace
+
 void TableReader::allow_only(std::initializer_list<const char*> known) const {
   for (const auto& [k, v] : table_.as_table()) {
     bool ok = false;
@@ -29,7 +57,7 @@ void TableReader::allow_only(std::initializer_list<const char*> known) const {
     if (ok) continue;
     std::string list;
     for (const char* name : known) list += (list.empty() ? "" : ", ") + std::string(name);
-    fail(k, v, "unknown key (known here: " + list + ")");
+    fail(spelt_key(k), v, "unknown key (known here: " + list + ")");
   }
 }
 

@@ -181,3 +181,30 @@ TEST_CASE("deeply nested TOML is refused before toml11 overflows the stack", "[f
                       StartsWith(path.string() + ":" + std::to_string(c.line) + ": nested more than 100"));
   }
 }
+
+TEST_CASE("an unknown key is named as TOML spells it, the empty key included", "[fuzz][scenes]") {
+  // fuzz_scene found ''='c': the error named the key as "" (nothing after "scene.toml:1: ").
+  test::TempDir dir;
+  const auto path = dir / "scene.toml";
+  const scenes::MaterialTable materials = scenes::read_material_table(shipped("scenes/materials.toml"));
+  struct Case {
+    const char* text;
+    const char* key;
+    std::size_t line;
+  };
+  for (const Case& c : {Case{"''='c'\n", "\"\"", 1}, Case{"\"a b\" = 1\n", "\"a b\"", 1},
+                        Case{"\n[[contact]]\n\"q\\\"\\t\" = 1\n", "contact[0].\"q\\\"\\u0009\"", 3},
+                        Case{"[[contact]]\nspeed = 1\n", "contact[0].speed", 2}}) {
+    test::write_text(path, c.text);
+    try {
+      scenes::read_scene(path.string(), materials);
+      FAIL("a scene with an unknown key was read");
+    } catch (const scenes::SceneError& e) {
+      INFO(e.what());
+      CHECK(e.key() == c.key);
+      CHECK(e.line() == c.line);
+      CHECK_THAT(e.what(), StartsWith(path.string() + ":" + std::to_string(c.line) + ": " + c.key +
+                                      ": unknown key (known here: "));
+    }
+  }
+}
