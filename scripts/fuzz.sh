@@ -63,18 +63,22 @@ for bin in "${binaries[@]}"; do
     fi
   done
 
-  options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
-           -artifact_prefix="$artifacts/")
+  timeout=10
+  options=()
+  if [[ $name == hdf5 ]]; then
+    # The seeds are whole HDF5 files (up to about 140 KB). Each reader probes the input in a forked
+    # child first, and the library stops a child still reading after ReadOptions::timeout_seconds
+    # (60 s) and reports a DataError. The harness calls two readers, so an input on which HDF5
+    # loops takes 2 x 60 s by design: libFuzzer's timeout lies above that, or the library's
+    # documented containment of an HDF5 hang would be reported as a hang of ours.
+    timeout=150
+    options+=(-max_len=160000)
+  fi
   if [[ -f $repo/fuzz/dict/$name.dict ]]; then
     options+=(-dict="$repo/fuzz/dict/$name.dict")
   fi
-  if [[ $name == hdf5 ]]; then
-    # The seeds are whole HDF5 files (up to about 140 KB). Each input is read in a forked child
-    # first, and the library itself stops a child still reading after ReadOptions::timeout_seconds
-    # (60 s) and reports a DataError: libFuzzer's timeout must lie above that, or the library's
-    # documented containment of an HDF5 hang would be reported as a hang of ours.
-    options+=(-max_len=160000 -timeout=75)
-  fi
+  options+=(-max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048
+            -print_final_stats=1 -artifact_prefix="$artifacts/")
 
   echo "=== fuzz_$name: $seconds s, corpus $(find "$corpus" -type f | wc -l) files"
   status=0
