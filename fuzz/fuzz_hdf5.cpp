@@ -8,22 +8,43 @@
 // A crash or sanitizer report inside the child is, by design, turned into a DataError (its stderr
 // is silenced), but libFuzzer's death callback still writes an artifact from the child: the
 // fuzz script treats any artifact as a finding, so such reports are not lost.
+//
+// HDF5 loops forever on many corrupt files; the library stops such a child after
+// ReadOptions::timeout_seconds (60 s by default), so one such input costs 2 x 60 s. To explore
+// faster, ROUGHSPHERE_FUZZ_HDF5_TIMEOUT=SECONDS (1..60) shortens only that bound; everything else
+// stays the default public path. Unset (the replay tests, scripts/fuzz.sh by default): 60 s.
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "fuzz_input_file.hpp"
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/dataset.hpp"
+#include "roughsphere/datasets/read_options.hpp"
 #include "roughsphere/datasets/store.hpp"
 #include "roughsphere/datasets/sweep_table.hpp"
+
+namespace {
+
+roughsphere::datasets::ReadOptions read_options() {
+  roughsphere::datasets::ReadOptions options;  // isolate = true
+  if (const char* text = std::getenv("ROUGHSPHERE_FUZZ_HDF5_TIMEOUT")) {
+    const long seconds = std::strtol(text, nullptr, 10);
+    if (seconds >= 1 && seconds <= 60) options.timeout_seconds = static_cast<unsigned>(seconds);
+  }
+  return options;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace roughsphere;
   using fuzz::require;
+  static const datasets::ReadOptions options = read_options();
   const auto path = fuzz::write_input("input.h5", data, size);
   try {
-    const datasets::DataFile f = datasets::read_data_file(path);
+    const datasets::DataFile f = datasets::read_data_file(path, options);
     require(f.path == path.string(), "a data file names its path");
     for (const datasets::DataSet& s : f.sets)
       require(datasets::validation_errors(s).empty(), "every set read is valid");
@@ -32,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(!e.detail().empty(), "a DataError says what is wrong");
   }
   try {
-    const datasets::SweepTable t = datasets::read_sweep_table(path);
+    const datasets::SweepTable t = datasets::read_sweep_table(path, options);
     require(datasets::validation_errors(t).empty(), "a sweep table read is valid");
   } catch (const datasets::DataError& e) {
     require(e.file() == path.string(), "a DataError names the file");

@@ -10,6 +10,8 @@
 #   NAME        run only these harnesses (e.g. csv_import scene); default: every fuzz_* binary
 # Environment: ROUGHSPHERE_FUZZ_WORK=DIR keeps the working corpora and artifacts there (created if
 # needed) instead of a fresh temporary directory that is removed when every harness passed.
+# ROUGHSPHERE_FUZZ_HDF5_TIMEOUT=SECONDS (1..60) shortens fuzz_hdf5's bound on a hung HDF5 child
+# (default: the library's 60 s; see fuzz/fuzz_hdf5.cpp), e.g. 5 for many more executions.
 set -euo pipefail
 
 if [[ $# -lt 2 ]] || ! [[ $2 =~ ^[0-9]+$ ]] || [[ $2 -eq 0 ]]; then
@@ -68,10 +70,12 @@ for bin in "${binaries[@]}"; do
   if [[ $name == hdf5 ]]; then
     # The seeds are whole HDF5 files (up to about 140 KB). Each reader probes the input in a forked
     # child first, and the library stops a child still reading after ReadOptions::timeout_seconds
-    # (60 s) and reports a DataError. The harness calls two readers, so an input on which HDF5
-    # loops takes 2 x 60 s by design: libFuzzer's timeout lies above that, or the library's
-    # documented containment of an HDF5 hang would be reported as a hang of ours.
-    timeout=150
+    # (60 s, or ROUGHSPHERE_FUZZ_HDF5_TIMEOUT) and reports a DataError. The harness calls two
+    # readers, so an input on which HDF5 loops takes twice that by design: libFuzzer's timeout lies
+    # above, or the library's documented containment of an HDF5 hang would count as our hang.
+    child_timeout=${ROUGHSPHERE_FUZZ_HDF5_TIMEOUT:-60}
+    [[ $child_timeout =~ ^[0-9]+$ && $child_timeout -ge 1 && $child_timeout -le 60 ]] || child_timeout=60
+    timeout=$((2 * child_timeout + 30))
     options+=(-max_len=160000)
   fi
   if [[ -f $repo/fuzz/dict/$name.dict ]]; then
