@@ -40,7 +40,11 @@ std::string read_all(int fd) {
   return out;
 }
 
-// The child's report: "<line>\n<detail>" for a DataError, "!<message>" for anything else.
+// The child's report, one tag byte and its text: 'R' alone when the reader succeeded (exit status
+// 0), 'E' and "<line>\n<detail>" for a DataError (status 1), '!' and a message for any other
+// exception (status 2). Anything else is a failure of the reader process, whatever its status:
+// under AddressSanitizer, say, a memory error in the child exits with status 1 and no report,
+// which fuzz_hdf5 saw become a DataError with an empty message.
 [[noreturn]] void child(int fd, const std::function<void()>& reader, unsigned timeout_seconds) {
   // Crash signals must kill the child, whatever handlers the parent installed (a test framework's,
   // say); its output must not mix with the parent's (glibc's "stack smashing detected" etc.).
@@ -54,8 +58,9 @@ std::string read_all(int fd) {
   int code = 0;
   try {
     reader();
+    write_all(fd, "R");
   } catch (const DataError& e) {
-    write_all(fd, std::to_string(e.line()) + "\n" + e.detail());
+    write_all(fd, "E" + std::to_string(e.line()) + "\n" + e.detail());
     code = 1;
   } catch (const std::exception& e) {
     write_all(fd, std::string("!") + e.what());
@@ -102,7 +107,8 @@ void probe_in_child(const std::string& file, const std::function<void()>& reader
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  const char tag = report.empty() ? '\0' : report.front();
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && report == "R") return;
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     if (sig == SIGALRM)
@@ -111,13 +117,16 @@ void probe_in_child(const std::string& file, const std::function<void()>& reader
     throw DataError(file, 0, std::string("the HDF5 library crashed reading this file (signal ") +
                                  std::to_string(sig) + ", " + ::strsignal(sig) + "): the file is corrupt");
   }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 1) {
-    const auto nl = report.find('\n');
-    const std::size_t line = nl == std::string::npos ? 0 : std::strtoul(report.c_str(), nullptr, 10);
-    throw DataError(file, line, nl == std::string::npos ? report : report.substr(nl + 1));
+  const auto nl = report.find('\n');
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 1 && tag == 'E' && nl != std::string::npos) {
+    const std::size_t line = std::strtoul(report.c_str() + 1, nullptr, 10);
+    throw DataError(file, line, report.substr(nl + 1));
   }
-  throw DataError(file, 0, "cannot read (corrupt file?): " +
-                               (report.size() > 1 ? report.substr(1) : std::string("reader failed")));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 2 && tag == '!')
+    throw DataError(file, 0, "cannot read (corrupt file?): " + report.substr(1));
+  throw DataError(file, 0, "cannot read (corrupt file?): the reader process failed (exit status " +
+                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                               ", no report)");
 }
 
 }  // namespace roughsphere::datasets::detail

@@ -4,8 +4,11 @@
 // fuzz/regressions by the fuzz_replay_* tests.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
+#include <stdexcept>
 #include <string>
 
+#include "../../datasets/src/isolated_read.hpp"
 #include "../datasets/temp_dir.hpp"
 #include "roughsphere/datasets/csv_import.hpp"
 #include "roughsphere/datasets/data_error.hpp"
@@ -207,4 +210,24 @@ TEST_CASE("an unknown key is named as TOML spells it, the empty key included", "
                                       ": unknown key (known here: "));
     }
   }
+}
+
+TEST_CASE("a reader process that exits without its report is a failure, not an empty DataError",
+          "[fuzz][datasets]") {
+  // fuzz_hdf5 (AddressSanitizer build): HDF5 overflowed a heap buffer in the child, the sanitizer
+  // ended the child with exit status 1 and no report, and the parent took status 1 for "the
+  // reader threw a DataError" and threw one with an empty message.
+  const datasets::ReadOptions quick{true, 5};
+  for (const int status : {0, 1, 2, 3}) {
+    INFO("exit status " << status);
+    CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [status] { std::_Exit(status); }, quick),
+                      "f.h5: cannot read (corrupt file?): the reader process failed (exit status " +
+                          std::to_string(status) + ", no report)");
+  }
+  // The reports themselves are unchanged.
+  CHECK_NOTHROW(datasets::detail::probe_in_child("f.h5", [] {}, quick));
+  CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { throw datasets::DataError("f.h5", 7, "bad"); }, quick),
+                    "f.h5:7: bad");
+  CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { throw std::runtime_error("odd"); }, quick),
+                    "f.h5: cannot read (corrupt file?): odd");
 }
