@@ -6,8 +6,8 @@
 // or throws DataError naming the file; never a crash, a hang, or another exception.
 //
 // A crash or sanitizer report inside the child is, by design, turned into a DataError (its stderr
-// is silenced), but libFuzzer's death callback still writes an artifact from the child: the
-// fuzz script treats any artifact as a finding, so such reports are not lost.
+// is silenced): child_sanitizer_reports.hpp collects such reports and fails the input unless the
+// memory error lies in the HDF5 C library itself (not ours, and contained by design).
 //
 // HDF5 loops forever on many corrupt files; the library stops such a child after
 // ReadOptions::timeout_seconds (60 s by default), so one such input costs 2 x 60 s. To explore
@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "child_sanitizer_reports.hpp"
 #include "fuzz_input_file.hpp"
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/dataset.hpp"
@@ -42,6 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace roughsphere;
   using fuzz::require;
   static const datasets::ReadOptions options = read_options();
+  fuzz::route_child_sanitizer_reports();
   const auto path = fuzz::write_input("input.h5", data, size);
   try {
     const datasets::DataFile f = datasets::read_data_file(path, options);
@@ -52,6 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(e.file() == path.string(), "a DataError names the file");
     require(!e.detail().empty(), "a DataError says what is wrong");
   }
+  fuzz::triage_child_sanitizer_reports();
   try {
     const datasets::SweepTable t = datasets::read_sweep_table(path, options);
     require(datasets::validation_errors(t).empty(), "a sweep table read is valid");
@@ -59,5 +62,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(e.file() == path.string(), "a DataError names the file");
     require(!e.detail().empty(), "a DataError says what is wrong");
   }
+  fuzz::triage_child_sanitizer_reports();
   return 0;
 }

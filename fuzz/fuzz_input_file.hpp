@@ -1,7 +1,9 @@
 #pragma once
 // For harnesses whose library reads a path, not bytes: the fuzz input is written to a file in a
-// directory made once per process (under /dev/shm when it exists, so no disk I/O per input;
-// otherwise under the system's temporary directory) and removed at normal exit.
+// directory made once per process and removed at normal exit (a crash leaves it behind). The
+// directory is made under $ROUGHSPHERE_FUZZ_TMPDIR when set (scripts/fuzz.sh points it into its
+// work directory), else under /dev/shm when it exists (no disk I/O per input), else under the
+// system's temporary directory.
 #include <unistd.h>
 
 #include <cstddef>
@@ -16,9 +18,11 @@ namespace roughsphere::fuzz {
 namespace detail {
 inline std::filesystem::path make_process_dir() {
   std::error_code ec;
-  const std::filesystem::path base =
-      std::filesystem::is_directory("/dev/shm", ec) ? std::filesystem::path("/dev/shm")
-                                                    : std::filesystem::temp_directory_path();
+  std::filesystem::path base = std::filesystem::temp_directory_path();
+  if (const char* chosen = std::getenv("ROUGHSPHERE_FUZZ_TMPDIR"); chosen && *chosen)
+    base = chosen;
+  else if (std::filesystem::is_directory("/dev/shm", ec))
+    base = "/dev/shm";
   std::string pattern = (base / "roughsphere-fuzz-XXXXXX").string();
   if (!::mkdtemp(pattern.data())) {
     std::perror("roughsphere fuzz: mkdtemp");

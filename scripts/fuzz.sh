@@ -57,7 +57,9 @@ for bin in "${binaries[@]}"; do
   artifacts=$work/$name/artifacts
   log=$work/$name/fuzz.log
   rm -rf "${work:?}/$name"
-  mkdir -p "$corpus" "$artifacts"
+  mkdir -p "$corpus" "$artifacts" "$work/$name/tmp"
+  # The harnesses' per-process scratch directories (left behind by a crash) go here too.
+  export ROUGHSPHERE_FUZZ_TMPDIR=$work/$name/tmp
   # The seeds and the regression inputs, copied flat (libFuzzer adds its finds to this directory).
   for dir in "$repo/fuzz/corpus/$name" "$repo/fuzz/regressions/$name"; do
     if [[ -d $dir ]]; then
@@ -90,9 +92,9 @@ for bin in "${binaries[@]}"; do
 
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  # Any artifact is a finding, even when libFuzzer exited 0: the HDF5 readers probe each file in
-  # a forked child, and a sanitizer report there writes its artifact from the child. slow-unit-*
-  # files are reported but are not failures.
+  # Any artifact is a finding, even when libFuzzer exited 0 (a forked child, such as the HDF5
+  # readers' probe, can still write one: libFuzzer's -malloc_limit_mb check runs there too).
+  # slow-unit-* files are reported but are not failures.
   findings=$(find "$artifacts" -type f ! -name 'slow-unit-*' | sort)
   slow=$(find "$artifacts" -type f -name 'slow-unit-*' | wc -l)
   if [[ $status -ne 0 || -n $findings ]]; then
