@@ -1,7 +1,5 @@
 #include "coefficients_file.hpp"
 
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -11,6 +9,8 @@
 #include <system_error>
 
 #include "option_error.hpp"
+#include "roughsphere/datasets/atomic_file.hpp"
+#include "roughsphere/datasets/data_error.hpp"
 
 namespace roughsphere::cli {
 namespace {
@@ -72,7 +72,7 @@ nlohmann::json to_json(const CoefficientsFile& f) {
 
 CoefficientsFile read_coefficients_file(const std::string& path, const std::string& option) {
   std::ifstream in(path);
-  if (!in) throw OptionError(option, "cannot open '" + path + "' for reading");
+  if (!in) throw OptionError(option, "cannot open '" + path + "' for reading: " + std::strerror(errno));
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
@@ -102,43 +102,10 @@ CoefficientsFile read_coefficients_file(const std::string& path, const std::stri
 
 void write_file_atomically(const std::string& path, const std::string& text, bool force,
                            const std::string& option) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::error_code ec;
-  if (!force && fs::exists(target, ec))
-    throw OptionError(option, "'" + path + "' exists; not overwritten (use --force to replace it)");
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::path temp =
-      dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw OptionError(option, "cannot write '" + temp.string() + "': " + std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) {
-      fs::remove(temp, ec);
-      throw OptionError(option, "writing '" + temp.string() + "' failed");
-    }
-  }
-  if (force) {
-    fs::rename(temp, target, ec);  // atomic replacement on POSIX
-  } else {
-    fs::create_hard_link(temp, target, ec);  // fails (EEXIST) instead of replacing
-    if (ec && ec != std::errc::file_exists) {
-      // A file system without hard links: check again, then rename (a small window remains).
-      ec.clear();
-      if (fs::exists(target, ec)) ec = std::make_error_code(std::errc::file_exists);
-      else fs::rename(temp, target, ec);
-    }
-    std::error_code ignore;
-    fs::remove(temp, ignore);
-  }
-  if (ec) {
-    std::error_code ignore;
-    fs::remove(temp, ignore);
-    if (ec == std::errc::file_exists)
-      throw OptionError(option, "'" + path + "' exists; not overwritten (use --force to replace it)");
-    throw OptionError(option, "cannot write '" + path + "': " + ec.message());
+  try {
+    datasets::write_text_file(path, text, force ? datasets::Overwrite::allow : datasets::Overwrite::refuse);
+  } catch (const datasets::DataError& e) {
+    throw OptionError(option, e.what());
   }
 }
 

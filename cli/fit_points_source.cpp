@@ -1,5 +1,7 @@
 #include "fit_points_source.hpp"
 
+#include <cstring>
+#include <cerrno>
 #include <algorithm>
 #include <fstream>
 #include <set>
@@ -121,13 +123,14 @@ fitting::FitTable load_hdf5(const std::string& path) {
 
 fitting::FitTable load_fit_points(const std::string& path, const std::vector<std::string>& sets) {
   if (ends_with(path, ".h5")) {
-    if (!std::ifstream(path)) throw OptionError("--data", "cannot open '" + path + "' for reading");
+    if (!std::ifstream(path))
+      throw OptionError("--data", "cannot open '" + path + "' for reading: " + std::strerror(errno));
     return select_sets(load_hdf5(path), sets);
   }
   if (!ends_with(path, ".csv"))
     throw OptionError("--data", "'" + path + "': unknown format (expected .csv or .h5)");
   std::ifstream in(path);
-  if (!in) throw OptionError("--data", "cannot open '" + path + "' for reading");
+  if (!in) throw OptionError("--data", "cannot open '" + path + "' for reading: " + std::strerror(errno));
   return select_sets(read_fit_points_csv(in, path), sets);
 }
 

@@ -1,15 +1,14 @@
 #include "profile_csv.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 #include <vector>
 
 #include "option_error.hpp"
+#include "roughsphere/datasets/atomic_file.hpp"
+#include "roughsphere/datasets/data_error.hpp"
 
 namespace roughsphere::cli {
 
@@ -42,35 +41,19 @@ void write_profile_csv(const std::string& path, const RadialProfiles& pr, bool f
   }
   if (pr.has_real_area) cols.push_back({"A_r/A_a [-]", &pr.real_area_ratio});
 
-  const fs::path target(path);
-  const fs::path temp = target.string() + fmt::format(".tmp-{}", static_cast<long>(::getpid()));
-  {
-    std::ofstream out(temp);
-    if (!out) throw OptionError("--profile", "cannot write '" + temp.string() + "'");
-    for (std::size_t c = 0; c < cols.size(); ++c) out << (c ? "," : "") << cols[c].header;
-    out << '\n';
-    for (std::size_t i = 0; i < pr.r_m.size(); ++i) {
-      for (std::size_t c = 0; c < cols.size(); ++c)
-        out << (c ? "," : "") << fmt::format("{:.17g}", (*cols[c].values)[i]);
-      out << '\n';
-    }
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(temp.c_str());
-      throw OptionError("--profile", "writing '" + temp.string() + "' failed");
-    }
+  std::string csv;
+  for (std::size_t c = 0; c < cols.size(); ++c) csv += fmt::format("{}{}", c ? "," : "", cols[c].header);
+  csv += '\n';
+  for (std::size_t i = 0; i < pr.r_m.size(); ++i) {
+    for (std::size_t c = 0; c < cols.size(); ++c)
+      csv += fmt::format("{}{:.17g}", c ? "," : "", (*cols[c].values)[i]);
+    csv += '\n';
   }
-  // Checked again just before the rename: the file may have appeared while the model ran.
-  std::error_code ec;
-  if (!force && fs::exists(target, ec)) {
-    std::remove(temp.c_str());
-    throw OptionError("--profile", "'" + path + "' appeared while solving: pass --force to overwrite it");
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    std::remove(temp.c_str());
-    throw OptionError("--profile", "cannot rename to '" + path + "': " + ec.message());
+  // Atomic, and checked again at the end: the file may have appeared while the model ran.
+  try {
+    datasets::write_text_file(path, csv, force ? datasets::Overwrite::allow : datasets::Overwrite::refuse);
+  } catch (const datasets::DataError& e) {
+    throw OptionError("--profile", e.what());
   }
 }
 

@@ -17,6 +17,7 @@ packages=(
   libtoml11-dev        # TOML metadata, gates and scene files
   gnuplot-nox          # reports: SVG plots
   chromium             # tests: the report page rendered headless
+  clang libclang-rt-14-dev  # scripts/harden.sh: ASan/UBSan build and the libFuzzer harnesses
 )
 
 missing=()

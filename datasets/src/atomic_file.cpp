@@ -39,6 +39,9 @@ void write_atomically(const fs::path& path, Overwrite overwrite,
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   if (!fs::is_directory(dir))
     throw DataError(target, 0, "directory '" + dir.string() + "' does not exist");
+  // Checked up front so the message names the folder and the reason, not a temporary file.
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw DataError(target, 0, "cannot write in the folder '" + dir.string() + "': " + std::strerror(errno));
 
   const fs::path temporary =
       dir / ("." + path.filename().string() + "." + std::to_string(::getpid()) + ".tmp");
@@ -75,6 +78,7 @@ void write_atomically(const fs::path& path, Overwrite overwrite,
 void write_text_file(const fs::path& path, const std::string& text, Overwrite overwrite) {
   write_atomically(path, overwrite, [&](const fs::path& temporary) {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw DataError(path.string(), 0, std::string("cannot write: ") + std::strerror(errno));
     out << text;
     out.close();
     if (!out) throw DataError(path.string(), 0, "cannot write (disk full or no permission?)");

@@ -1,5 +1,7 @@
 #include "roughsphere/datasets/csv_import.hpp"
 
+#include <cstring>
+#include <cerrno>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -63,7 +65,7 @@ struct Line {
 // The file's lines, numbered from 1, without line ends, skipping blank and '#' comment lines.
 std::vector<Line> content_lines(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(path.string(), 0, "cannot open for reading");
+  if (!in) throw DataError(path.string(), 0, std::string("cannot open for reading: ") + std::strerror(errno));
   std::vector<Line> lines;
   std::string text;
   std::size_t number = 0;

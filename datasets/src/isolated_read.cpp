@@ -72,7 +72,7 @@ std::string read_all(int fd) {
 
 std::string read_file_bytes(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw DataError(file, 0, "cannot open for reading");
+  if (!in) throw DataError(file, 0, std::string("cannot open for reading: ") + std::strerror(errno));
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw DataError(file, 0, "read error");
   return bytes;

@@ -1,5 +1,8 @@
 #include "roughsphere/datasets/metadata.hpp"
 
+#include <fstream>
+#include <cstring>
+#include <cerrno>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -126,6 +129,7 @@ ImportMetadata read_metadata_toml(const std::filesystem::path& path) {
   meta.file = path.string();
   const std::string& file = meta.file;
   if (!std::filesystem::is_regular_file(path)) throw DataError(file, 0, "no such file");
+  if (!std::ifstream(path)) throw DataError(file, 0, std::string("cannot open for reading: ") + std::strerror(errno));
   toml::value root;
   try {
     root = toml::parse(path.string());

@@ -2,6 +2,8 @@
 // Internal: the one cost functor. It predicts a term's quantity from the coefficient blocks
 // through the correlation templates of roughsphere/model/correlations.hpp (the same code the
 // compact model runs with double), and returns the weighted relative difference.
+#include <cmath>
+
 #include "residual_terms.hpp"
 #include "roughsphere/model/correlations.hpp"
 
@@ -34,7 +36,10 @@ class CorrelationResidual {
   template <class T>
   bool operator()(const T* c17, const T* c18, const T* c20, const T* calt, T* residual) const {
     residual[0] = (predict(c17, c18, c20, calt) / T(term_.observed) - T(1.0)) * T(term_.weight);
-    return true;
+    // A trial step can leave a correlation's domain (a power of a negative base): report the
+    // evaluation as failed, so that Ceres shrinks the step quietly instead of logging a NaN block.
+    using std::isfinite;
+    return isfinite(residual[0]);
   }
 
  private:

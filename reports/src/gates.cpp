@@ -1,5 +1,7 @@
 #include "roughsphere/reports/gates.hpp"
 
+#include <cstring>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -34,7 +36,7 @@ bool same_key(const GateRow& a, const GateRow& b) {
 
 GateTable merge_gates_file(const GateTable& base, const std::string& path) {
   std::ifstream probe(path);
-  if (!probe) throw std::runtime_error(path + ": cannot open the gates file");
+  if (!probe) throw std::runtime_error(path + ": cannot open the gates file: " + std::strerror(errno));
   toml::value file;
   try {
     file = toml::parse(path);
@@ -97,7 +99,7 @@ std::string baseline_key(const std::string& set, const std::string& model, Quant
 
 BaselineRms read_baseline(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the baseline summary");
+  if (!in) throw std::runtime_error(path + ": cannot open the baseline summary: " + std::strerror(errno));
   nlohmann::json j;
   try {
     in >> j;

@@ -1,9 +1,13 @@
 #include "roughsphere/reports/report.hpp"
 
 #include <fmt/format.h>
+#include <fcntl.h>  // AT_FDCWD
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <cstdio>  // renameat2, RENAME_EXCHANGE (glibc 2.28+)
 #include <filesystem>
 #include <fstream>
 
@@ -138,7 +142,8 @@ void write_report(const Report& report, const std::string& out_dir, bool force) 
   // Build the new report beside the target, then swap: an interrupted run leaves the old one.
   std::string pattern = (parent / (target.filename().string() + ".tmp-XXXXXX")).string();
   if (!mkdtemp(pattern.data()))
-    throw ReportInputError(out_dir + ": cannot create a folder in " + parent.string());
+    throw ReportInputError(out_dir + ": cannot create a folder in " + parent.string() + ": " +
+                           std::strerror(errno));
   const fs::path temporary = pattern;
   try {
     auto write = [&](const char* name, const std::string& text) {
@@ -155,10 +160,18 @@ void write_report(const Report& report, const std::string& out_dir, bool force) 
     fs::permissions(temporary, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                                    fs::perms::others_read | fs::perms::others_exec);
     if (fs::exists(target)) {
-      const fs::path old = temporary.string() + ".old";
-      fs::rename(target, old);
-      fs::rename(temporary, target);
-      fs::remove_all(old);
+      // Swap the two folders in one step (Linux renameat2 RENAME_EXCHANGE): at every instant the
+      // target holds either the complete old report or the complete new one. The temporary name
+      // then holds the old report, which is removed.
+      if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+        fs::remove_all(temporary);
+      } else {
+        // A file system without the exchange: two renames, with a short window without a target.
+        const fs::path old = temporary.string() + ".old";
+        fs::rename(target, old);
+        fs::rename(temporary, target);
+        fs::remove_all(old);
+      }
     } else {
       fs::rename(temporary, target);
     }

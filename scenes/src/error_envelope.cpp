@@ -1,5 +1,7 @@
 #include "roughsphere/scenes/error_envelope.hpp"
 
+#include <cstring>
+#include <cerrno>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -195,7 +197,7 @@ std::string envelope_to_json(const ErrorEnvelope& e) {
 
 ErrorEnvelope read_envelope(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the envelope file");
+  if (!in) throw std::runtime_error(path + ": cannot open the envelope file: " + std::strerror(errno));
   nlohmann::json j;
   try {
     in >> j;

@@ -1,5 +1,7 @@
 #include "roughsphere/scenes/toml_reader.hpp"
 
+#include <cstring>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 
@@ -92,7 +94,7 @@ bool TableReader::boolean(const std::string& key) const {
 toml::value parse_toml_file(const std::string& path) {
   {
     std::ifstream probe(path);
-    if (!probe) throw SceneError(path, 0, "(file)", "cannot be opened");
+    if (!probe) throw SceneError(path, 0, "(file)", std::string("cannot be opened: ") + std::strerror(errno));
   }
   try {
     return toml::parse(path);

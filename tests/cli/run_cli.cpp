@@ -18,11 +18,14 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 CliRun run_cli(const std::string& arguments) {
+  return run_shell(std::string("'") + ROUGHSPHERE_CLI + "' " + arguments);
+}
+
+CliRun run_shell(const std::string& command_line) {
   char dir_template[] = "/tmp/roughsphere-cli-XXXXXX";
   const std::string dir = mkdtemp(dir_template);
   const std::string out = dir + "/out", err = dir + "/err";
-  const std::string command = std::string("'") + ROUGHSPHERE_CLI + "' " + arguments + " >" + out +
-                              " 2>" + err + " </dev/null";
+  const std::string command = command_line + " >" + out + " 2>" + err + " </dev/null";
   const int status = std::system(command.c_str());
   CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

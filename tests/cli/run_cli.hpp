@@ -14,4 +14,7 @@ struct CliRun {
 /// `arguments` is appended to the executable's path as shell words (quote them yourself).
 CliRun run_cli(const std::string& arguments);
 
+/// Runs a whole shell command line (stdin from /dev/null) and captures its output and exit code.
+CliRun run_shell(const std::string& command_line);
+
 }  // namespace roughsphere::test

@@ -4,6 +4,7 @@
 #include <csignal>
 
 #include "../../datasets/src/isolated_read.hpp"
+#include "../sanitized_build.hpp"
 #include "example_sets.hpp"
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/store.hpp"
@@ -42,8 +43,9 @@ TEST_CASE("a byte flipped anywhere in a file gives a result or a DataError, neve
           "[datasets][corrupt]") {
   // HDF5 1.10.8 segfaults, aborts or loops on some single-byte corruptions of files like this one:
   // flipping each of its 13312 bytes in turn gave 326 segfaults, 54 hangs and 2 aborts. Every 23rd
-  // byte is tried here (an isolated read costs a fork, about 20 ms); this test survives only if
-  // every crash is contained.
+  // byte is tried here (an isolated read costs a fork, about 20 ms), every 101st in a sanitizer
+  // build (forks are far dearer there, and fuzz_hdf5 mutates these files at random in the same
+  // run); this test survives only if every crash is contained.
   test::TempDir dir;
   const auto good = dir / "good.h5";
   datasets::write_data_file(good, {test::example_set("a"), test::example_set("b")},
@@ -51,7 +53,8 @@ TEST_CASE("a byte flipped anywhere in a file gives a result or a DataError, neve
   const std::string bytes = test::read_bytes(good);
   const auto bad = dir / "flipped.h5";
   int accepted = 0, refused = 0;
-  for (std::size_t i = 0; i < bytes.size(); i += 23) {
+  const std::size_t stride = test::kSanitizedBuild ? 101 : 23;
+  for (std::size_t i = 0; i < bytes.size(); i += stride) {
     std::string b = bytes;
     b[i] = static_cast<char>(b[i] ^ 0xff);
     test::write_text(bad, b);
@@ -65,6 +68,6 @@ TEST_CASE("a byte flipped anywhere in a file gives a result or a DataError, neve
     }
   }
   INFO(accepted << " flips accepted, " << refused << " refused");
-  CHECK(refused > 20);
-  CHECK(accepted + refused == int((bytes.size() + 22) / 23));
+  CHECK(refused > (test::kSanitizedBuild ? 4 : 20));
+  CHECK(accepted + refused == int((bytes.size() + stride - 1) / stride));
 }

@@ -121,5 +121,5 @@ TEST_CASE("atomic writes: never replace without force, replace with it, leave no
   }
   CHECK(files == 1);  // no .tmp left behind
   CHECK_THROWS_WITH(write_file_atomically(dir.file("no/such/dir/x.json"), "x", false),
-                    Contains("cannot write"));
+                    Contains("--out") && Contains("no/such/dir") && Contains("does not exist"));
 }
