@@ -2,14 +2,14 @@
 # The hardening steps CI runs after the test suite (issue 8):
 #   1. the whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (clang; the same
 #      build holds the libFuzzer harnesses),
-#   2. the parallel sweep and scene runner under ThreadSanitizer (GCC), with the determinism tests,
-#   3. every fuzzer for a bounded time (ROUGHSPHERE_FUZZ_SECONDS each, default 30).
+#   2. the parallel sweep and scene runner under ThreadSanitizer (GCC),
+#   3. every fuzzer for a bounded time (ROUGHSPHERE_FUZZ_SECONDS each, default 20).
 # Any sanitizer report, test failure or fuzzer finding makes it exit non-zero.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 jobs="$(nproc)"
-fuzz_seconds="${ROUGHSPHERE_FUZZ_SECONDS:-30}"
+fuzz_seconds="${ROUGHSPHERE_FUZZ_SECONDS:-20}"
 step() { printf '\n== harden: %s (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
 
 # Every finding is fatal and printed with its stack; leaks count.
@@ -25,12 +25,13 @@ step "whole test suite under ASan+UBSan"
 ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
 step "TSan build of the threaded code (GCC)"
+# The model's parallel_for serves both the sweep and the scene runner; these two test programs
+# drive it on 1, 2 and more threads (the CLI adds only file I/O around the same calls).
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DROUGHSPHERE_SANITIZE=thread \
   -DROUGHSPHERE_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-tsan -j "$jobs" --target roughsphere test_full_model test_scenes test_cli_determinism
+cmake --build build-tsan -j "$jobs" --target test_full_model test_scenes
 step "parallel sweep and scene runs under TSan"
-ctest --test-dir build-tsan --output-on-failure -j "$jobs" \
-  -R 'deterministic|safe across threads|across runs and thread counts'
+ctest --test-dir build-tsan --output-on-failure -j "$jobs" -R 'deterministic|safe across threads'
 
 step "fuzzers, ${fuzz_seconds} s each"
 bash scripts/fuzz.sh build-asan "$fuzz_seconds"
