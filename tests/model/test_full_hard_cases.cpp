@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "../sanitized_build.hpp"
 #include "full_test_cases.hpp"
 #include "roughsphere/model/full_model.hpp"
 
@@ -45,11 +46,17 @@ TEST_CASE("hard cases, plastic asperities: alpha 1e-4..1e3, tau 5..1e5, c2 -0.6.
           "c1/E' over two decades, loads mN..kN",
           "[full][hard]") {
   Tally tally;
+  // A sanitizer build (scripts/harden.sh) runs the model about 4 times slower: it takes every 3rd
+  // case there, still every region of the space, to look for memory errors and undefined
+  // behaviour; the normal build takes them all.
+  const int stride = test::kSanitizedBuild ? 3 : 1;
+  int index = 0;
   for (double F : {1e-3, 1.0, 1e3})
     for (double la = -4.0; la <= 3.0 + 1e-9; la += 0.5)
       for (double tau : {5.0, 30.0, 300.0, 3e3, 3e4, 1e5})
         for (double c2 : {-0.6, -0.4, -0.23, -0.1, 0.0})
           for (double c1E : {0.005, 0.05, 0.5}) {
+            if (index++ % stride != 0) continue;
             const double alpha = std::pow(10.0, la);
             const ContactParameters c = test::contact_from_groups(alpha, tau, F);
             if (c.sigma_m > 1e-3 || c.sigma_m >= 0.1 * c.rho_m) {
