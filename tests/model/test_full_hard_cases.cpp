@@ -46,7 +46,8 @@ TEST_CASE("hard cases, plastic asperities: alpha 1e-4..1e3, tau 5..1e5, c2 -0.6.
           "c1/E' over two decades, loads mN..kN",
           "[full][hard]") {
   Tally tally;
-  // A sanitizer build (scripts/harden.sh) runs the model about 4 times slower: it takes every 3rd
+  // A sanitizer build (scripts/harden.sh) runs the model about 25 times slower (every load of
+  // Eigen's inner loops checked, every comparison traced for the fuzzer): it takes every 3rd
   // case there, still every region of the space, to look for memory errors and undefined
   // behaviour; the normal build takes them all.
   const int stride = test::kSanitizedBuild ? 3 : 1;
