@@ -25,9 +25,10 @@ if(ROUGHSPHERE_FUZZ AND NOT ROUGHSPHERE_SANITIZE)
 endif()
 if(ROUGHSPHERE_SANITIZE)
   # -fno-sanitize-recover: an undefined-behaviour report fails the test instead of scrolling by.
-  # -gline-tables-only: file:line in the reports at a fraction of the cost of full debug info.
+  # -gline-tables-only (clang) or -g1 (GCC): file:line in the reports at a fraction of the cost of
+  # full debug info.
   add_compile_options(-fsanitize=${ROUGHSPHERE_SANITIZE} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -gline-tables-only)
+                      -fno-omit-frame-pointer $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
   add_link_options(-fsanitize=${ROUGHSPHERE_SANITIZE})
 endif()
 if(ROUGHSPHERE_FUZZ)

@@ -22,16 +22,17 @@ CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DROUGH
   -DROUGHSPHERE_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j "$jobs"
 step "whole test suite under ASan+UBSan"
-ctest --test-dir build-asan --output-on-failure -j "$jobs"
+ctest --test-dir build-asan --no-tests=error --output-on-failure -j "$jobs"
 
 step "TSan build of the threaded code (GCC)"
-# The model's parallel_for serves both the sweep and the scene runner; these two test programs
-# drive it on 1, 2 and more threads (the CLI adds only file I/O around the same calls).
+# The model's parallel_for serves both the sweep and the scene runner. test_threads holds the
+# tests that drive them, and the shared influence-operator cache, on 1 and 2 threads (the CLI adds
+# only file I/O around the same calls).
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DROUGHSPHERE_SANITIZE=thread \
   -DROUGHSPHERE_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-tsan -j "$jobs" --target test_full_model test_scenes
+cmake --build build-tsan -j "$jobs" --target test_threads
 step "parallel sweep and scene runs under TSan"
-ctest --test-dir build-tsan --output-on-failure -j "$jobs" -R 'deterministic|safe across threads'
+ctest --test-dir build-tsan --no-tests=error --output-on-failure -j "$jobs" -R 'deterministic|safe across threads'
 
 step "fuzzers, ${fuzz_seconds} s each"
 bash scripts/fuzz.sh build-asan "$fuzz_seconds"

@@ -73,3 +73,11 @@ roughsphere_add_test(test_cli_interrupted SOURCES cli/test_cli_interrupted.cpp c
 add_dependencies(test_cli_interrupted roughsphere)
 roughsphere_add_test(test_cli_determinism SOURCES cli/test_cli_determinism.cpp cli/run_cli.cpp LIBS)
 add_dependencies(test_cli_determinism roughsphere)
+
+# In a ThreadSanitizer build (scripts/harden.sh) only the tests of the threaded code are built:
+# the parallel sweep, the shared operator cache and the scene runner.
+if(ROUGHSPHERE_SANITIZE STREQUAL "thread")
+  roughsphere_add_test(test_threads
+    SOURCES model/test_full_sweep.cpp model/test_full_influence.cpp scenes/test_run_scene.cpp
+    LIBS roughsphere::scenes)
+endif()
