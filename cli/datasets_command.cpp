@@ -177,6 +177,11 @@ int DatasetsCommand::run_export() const {
   const std::string comment = "set '" + s->name + "' exported from " + export_file_ +
                               " by roughsphere " ROUGHSPHERE_VERSION " (values in SI)";
   const std::string csv = datasets::to_points_csv(*s, comment);
+  // Both targets are checked before either is written: a refusal leaves no half of the export.
+  if (!force_)
+    for (const std::string& target : {export_csv_ == "-" ? std::string() : export_csv_, export_meta_})
+      if (!target.empty() && fs::exists(target))
+        throw DataError(target, 0, "file exists; not overwritten (pass --force to replace it)");
   if (export_csv_ == "-")
     std::cout << csv;
   else

@@ -101,6 +101,12 @@ TEST_CASE("datasets export then import reproduces the file exactly", "[cli][data
   const CliResult again = run_roughsphere("datasets export " + q(first) + " --csv " + q(csv));
   CHECK(again.exit_code == 2);
   CHECK_THAT(again.err, Contains(csv.string()) && Contains("--force"));
+  // A new CSV with an existing metadata file: refused before either is written (no half export).
+  const auto fresh_csv = dir / "fresh.csv";
+  const CliResult half = run_roughsphere("datasets export " + q(first) + " --csv " + q(fresh_csv) + " --meta " + q(meta));
+  CHECK(half.exit_code == 2);
+  CHECK_THAT(half.err, Contains(meta.string()) && Contains("--force"));
+  CHECK_FALSE(std::filesystem::exists(fresh_csv));
   const CliResult out = run_roughsphere("datasets export " + q(first) + " --csv -");
   CHECK(out.exit_code == 0);
   CHECK(out.out == read_bytes(csv));
