@@ -1,37 +1,27 @@
 // Determinism: the same command gives the same bytes on every run and on any number of worker
 // threads (the parallel sweep and the scene runner hand out cases dynamically, so a result that
-// depended on which thread took which case, or on timing, would show here). Under
-// ThreadSanitizer (scripts/harden.sh) these same runs are the race check of the parallel code.
+// depended on which thread took which case, or on timing, would show here). The race check of
+// the same parallel code is test_threads under ThreadSanitizer (scripts/harden.sh).
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "run_cli.hpp"
+#include "test_files.hpp"
 
+using roughsphere::test::fresh_dir;
+using roughsphere::test::read_bytes;
 using roughsphere::test::run_cli;
 namespace fs = std::filesystem;
 
 namespace {
 const fs::path kSource = ROUGHSPHERE_SOURCE_DIR;
 
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-fs::path fresh_dir(const std::string& tag) {
-  std::string pattern = (fs::temp_directory_path() / ("roughsphere-det-" + tag + "-XXXXXX")).string();
-  REQUIRE(mkdtemp(pattern.data()));
-  return pattern;
-}
 }  // namespace
 
 TEST_CASE("a full-model sweep is byte-identical across runs and thread counts") {
-  const fs::path dir = fresh_dir("sweep");
+  const fs::path dir = fresh_dir("det-sweep");
   // 48 cases, hard ones included (alpha 30 is far rougher than any paper case; c1/E' 0.1 puts the
   // Hertz pressure near the microhardness, where the plastic model has no solution).
   const std::string grid = "--alpha 0.003,0.1,1,30 --tau 10,1000,10000 --c2 -0.23,0 --c1-over-Eprime 0.02,0.1";
@@ -67,7 +57,7 @@ TEST_CASE("scene answers are byte-identical across runs and thread counts") {
 }
 
 TEST_CASE("the validation report's summary is byte-identical across runs") {
-  const fs::path dir = fresh_dir("report");
+  const fs::path dir = fresh_dir("det-report");
   REQUIRE(run_cli("report --no-speed --out " + (dir / "a").string()).exit_code == 0);
   REQUIRE(run_cli("report --no-speed --out " + (dir / "b").string()).exit_code == 0);
   for (const char* f : {"summary.json", "summary.md", "gates.junit.xml", "envelope.csv", "index.html"}) {

@@ -22,25 +22,17 @@
 #include <vector>
 
 #include "run_cli.hpp"
+#include "test_files.hpp"
 
+using roughsphere::test::fresh_dir;
+using roughsphere::test::read_bytes;
 using roughsphere::test::run_cli;
 namespace fs = std::filesystem;
 
 namespace {
 const fs::path kSource = ROUGHSPHERE_SOURCE_DIR;
 
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-fs::path fresh_dir(const std::string& tag) {
-  std::string pattern = (fs::temp_directory_path() / ("roughsphere-kill-" + tag + "-XXXXXX")).string();
-  REQUIRE(mkdtemp(pattern.data()));
-  return pattern;
-}
 
 /// Starts the CLI with `args` (no shell in between, so the signal reaches it), waits `delay`,
 /// kills it. Returns true when it had already finished by itself (then it was not killed).
@@ -102,7 +94,7 @@ void check_only_temporaries(const fs::path& dir, const std::vector<std::string>&
 }  // namespace
 
 TEST_CASE("killing datasets import --append leaves the earlier file intact") {
-  const fs::path dir = fresh_dir("import");
+  const fs::path dir = fresh_dir("kill-import");
   const fs::path store = dir / "store.h5";
   const std::string examples = (kSource / "datasets/examples").string();
   REQUIRE(run_cli("datasets import --csv " + examples + "/example-table.csv --meta " + examples +
@@ -132,7 +124,7 @@ TEST_CASE("killing datasets import --append leaves the earlier file intact") {
 }
 
 TEST_CASE("killing fit --out --force leaves the earlier coefficients file intact") {
-  const fs::path dir = fresh_dir("fit");
+  const fs::path dir = fresh_dir("kill-fit");
   const fs::path out = dir / "coefficients.json";
   const std::string data = (kSource / "datasets/data/synthetic-full.h5").string();
   REQUIRE(run_cli("fit --correlation eq17 --data " + data + " --out " + out.string()).exit_code == 0);
@@ -154,7 +146,7 @@ TEST_CASE("killing fit --out --force leaves the earlier coefficients file intact
 }
 
 TEST_CASE("killing report --force leaves the earlier report complete") {
-  const fs::path dir = fresh_dir("report");
+  const fs::path dir = fresh_dir("kill-report");
   const fs::path out = dir / "report";
   const std::vector<std::string> files{"index.html", "summary.json", "summary.md", "gates.junit.xml",
                                        "envelope.csv"};

@@ -8,16 +8,14 @@
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
+#include "test_files.hpp"
 
+using roughsphere::test::fresh_dir;
+using roughsphere::test::read_bytes;
 using roughsphere::test::run_cli;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path fresh_dir(const std::string& tag) {
-  std::string pattern = (fs::temp_directory_path() / ("roughsphere-report-" + tag + "-XXXXXX")).string();
-  REQUIRE(mkdtemp(pattern.data()));
-  return pattern;
-}
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
@@ -25,7 +23,7 @@ nlohmann::json read_json(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("the shipped data sets pass every accuracy gate (the CI gate)") {
-  const fs::path dir = fresh_dir("gate");
+  const fs::path dir = fresh_dir("report-gate");
   const auto run = run_cli("report --no-speed --out " + (dir / "out").string());
   INFO(run.out << run.err);
   CHECK(run.exit_code == 0);
@@ -40,7 +38,7 @@ TEST_CASE("the shipped data sets pass every accuracy gate (the CI gate)") {
 }
 
 TEST_CASE("a gate that the data cannot meet fails the run with exit 1 and names the row") {
-  const fs::path dir = fresh_dir("fail");
+  const fs::path dir = fresh_dir("report-fail");
   std::ofstream(dir / "tight.toml") << "[[gate]]\nmodel = \"full\"\nquantity = \"contact_radius\"\n"
                                        "set = \"all\"\nmax_rms = 0.001\n";
   const auto run = run_cli("report --no-speed --gates " + (dir / "tight.toml").string() + " --out " +
@@ -51,7 +49,7 @@ TEST_CASE("a gate that the data cannot meet fails the run with exit 1 and names 
 }
 
 TEST_CASE("a baseline with smaller RMS differences makes the regression gate fail") {
-  const fs::path dir = fresh_dir("baseline");
+  const fs::path dir = fresh_dir("report-baseline");
   REQUIRE(run_cli("report --no-speed --out " + (dir / "first").string()).exit_code == 0);
   // Pretend an earlier version was much better on every row: the same data now regresses.
   auto summary = read_json(dir / "first" / "summary.json");
@@ -70,7 +68,7 @@ TEST_CASE("a baseline with smaller RMS differences makes the regression gate fai
 }
 
 TEST_CASE("report refuses bad input with exit 2 and keeps an earlier report") {
-  const fs::path dir = fresh_dir("bad");
+  const fs::path dir = fresh_dir("report-bad");
   CHECK(run_cli("report --no-speed --data " + (dir / "missing.h5").string() + " --out " + (dir / "o").string())
             .exit_code == 2);
   std::ofstream(dir / "garbage.h5") << "not an HDF5 file";
