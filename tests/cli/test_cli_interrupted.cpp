@@ -1,26 +1,23 @@
 // Nothing lost: `datasets import --append`, `fit --out --force` and `report --out --force` are
-// killed (SIGKILL, which no handler can intercept) at a series of moments from their start to their
-// end. After every kill the user's earlier file (or report folder) must be there, complete: either
-// exactly the earlier bytes, or (when the kill came after the command had put its result in place)
-// a complete new result. Never a missing, empty or half-written file.
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// killed (SIGKILL, which no handler can intercept) on entry to chosen file-changing system calls:
+// the first, a quarter, half and three quarters of the way, around each rename or link that puts
+// a result in place, and the last (file_call_killer.hpp). After every kill the user's earlier file
+// (or report folder) must be there, complete: either exactly the earlier bytes, or (when the kill
+// came after the command had put its result in place) a complete new result. Never a missing,
+// empty or half-written file, and nothing left under a name a user would take for a result.
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "file_call_killer.hpp"
 #include "run_cli.hpp"
 #include "test_files.hpp"
 
@@ -34,43 +31,51 @@ const fs::path kSource = ROUGHSPHERE_SOURCE_DIR;
 
 
 
-/// Starts the CLI with `args` (no shell in between, so the signal reaches it), waits `delay`,
-/// kills it. Returns true when it had already finished by itself (then it was not killed).
-bool run_and_kill(const std::vector<std::string>& args, std::chrono::milliseconds delay) {
-  std::fflush(nullptr);  // or the child would inherit, and flush, this process's buffered output
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, STDOUT_FILENO);
-    ::dup2(devnull, STDERR_FILENO);
-    std::vector<char*> argv{const_cast<char*>(ROUGHSPHERE_CLI)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(ROUGHSPHERE_CLI, argv.data());
-    std::_Exit(127);
+/// Where to kill a run that made `calls` file-changing system calls: at every one of them when
+/// there are at most 40; otherwise the first, a quarter, half and three quarters of the way, each
+/// call that puts a file in place with the calls on either side of it (the moment an interrupted
+/// rename would do harm), and 8 calls spread over the last quarter (where results are written).
+std::set<int> kill_points(const std::vector<long>& calls) {
+  const int n = static_cast<int>(calls.size());
+  std::set<int> points;
+  if (n <= 40) {
+    for (int i = 1; i <= n; ++i) points.insert(i);
+    return points;
   }
-  std::this_thread::sleep_for(delay);
-  int status = 0;
-  const bool finished = ::waitpid(pid, &status, WNOHANG) == pid;
-  if (!finished) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-  }
-  return finished;
+  points = {1, n / 4, n / 2, 3 * n / 4, n};
+  for (int i = 0; i < n; ++i)
+    if (roughsphere::test::is_commit_call(calls[i]))
+      for (int at : {i, i + 1, i + 2}) points.insert(at);  // 1-based: before, at, after the commit
+  for (int k = 1; k <= 8; ++k) points.insert(3 * n / 4 + k * (n - 3 * n / 4) / 9);
+  std::set<int> valid;
+  for (int p : points)
+    if (p >= 1 && p <= n) valid.insert(p);
+  return valid;
 }
 
-/// Kills the command at 0, 1, 2, 4, ... ms until a run finishes before its kill; after each run
-/// `check` must hold. Returns how many runs were killed part-way.
-int kill_at_growing_delays(const std::vector<std::string>& args, const std::function<void()>& check) {
-  int killed = 0;
-  for (int ms = 0; ms <= 60000; ms = ms == 0 ? 1 : 2 * ms) {
-    const bool finished = run_and_kill(args, std::chrono::milliseconds(ms));
+/// Runs the command once to its end to learn its file-changing calls, then again from the
+/// earlier state (`reset`) killed at each of kill_points(); after every run `check` must hold.
+/// Returns how many runs were killed, and how many of those at or next to a commit call.
+struct Kills {
+  int calls = 0, killed = 0;
+};
+Kills kill_while_writing(const std::vector<std::string>& args, const std::function<void()>& reset,
+                         const std::function<void()>& check) {
+  reset();
+  const roughsphere::test::TracedRun whole = roughsphere::test::run_killed_at_file_call(ROUGHSPHERE_CLI, args, 0);
+  REQUIRE(whole.finished);
+  check();
+  Kills kills;
+  kills.calls = static_cast<int>(whole.file_calls.size());
+  for (int at : kill_points(whole.file_calls)) {
+    reset();
+    const roughsphere::test::TracedRun run = roughsphere::test::run_killed_at_file_call(ROUGHSPHERE_CLI, args, at);
+    INFO("killed on entry to file-changing call " << at << " of " << kills.calls);
+    CHECK_FALSE(run.finished);
     check();
-    if (finished) break;
-    ++killed;
+    ++kills.killed;
   }
-  return killed;
+  return kills;
 }
 
 /// Names in `dir` other than `keep`: what killed runs left behind (their temporary files).
@@ -93,6 +98,10 @@ void check_only_temporaries(const fs::path& dir, const std::vector<std::string>&
 }
 }  // namespace
 
+void write_bytes(const fs::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
+}
+
 TEST_CASE("killing datasets import --append leaves the earlier file intact") {
   const fs::path dir = fresh_dir("kill-import");
   const fs::path store = dir / "store.h5";
@@ -104,22 +113,25 @@ TEST_CASE("killing datasets import --append leaves the earlier file intact") {
   const std::vector<std::string> args{"datasets", "import",   "--csv", examples + "/example-wpd.csv",
                                       "--meta",   examples + "/example-wpd.toml", "--out", store.string(),
                                       "--append"};
-  bool appended = false;
-  const int killed = kill_at_growing_delays(args, [&] {
+  int saw_earlier = 0, saw_new = 0;
+  const Kills kills = kill_while_writing(args, [&] { write_bytes(store, earlier); }, [&] {
     REQUIRE(fs::is_regular_file(store));
-    const std::string now = read_bytes(store);
-    if (now == earlier) return;
-    // Otherwise the append completed: the file reads, and holds both sets.
+    if (read_bytes(store) == earlier) {
+      ++saw_earlier;
+      return;
+    }
+    // Otherwise the append was complete: the file reads, and holds both sets.
     const auto list = run_cli("datasets list " + store.string());
     INFO(list.err);
     CHECK(list.exit_code == 0);
     CHECK_THAT(list.out, Catch::Contains("(2 sets)"));
-    appended = true;
+    ++saw_new;
   });
-  CHECK(killed >= 3);  // the command was really interrupted, at several moments
-  CHECK(appended);     // and the last run, not killed, did its work
+  CHECK(saw_earlier >= 2);  // killed before the commit: the earlier file, byte for byte
+  CHECK(saw_new >= 2);      // the whole run, and a kill after the commit: the complete new file
   check_only_temporaries(dir, {"store.h5"});
-  std::printf("datasets import --append killed %d times part-way; earlier file intact each time\n", killed);
+  std::printf("datasets import --append: %d file-changing calls, killed at %d of them; %d times the earlier "
+              "file, %d times the complete new one\n", kills.calls, kills.killed, saw_earlier, saw_new);
   fs::remove_all(dir);
 }
 
@@ -131,33 +143,42 @@ TEST_CASE("killing fit --out --force leaves the earlier coefficients file intact
   const std::string earlier = read_bytes(out);
   const std::vector<std::string> args{"fit", "--correlation", "all", "--data", data, "--out", out.string(),
                                       "--force"};
-  const int killed = kill_at_growing_delays(args, [&] {
+  int saw_earlier = 0, saw_new = 0;
+  const Kills kills = kill_while_writing(args, [&] { write_bytes(out, earlier); }, [&] {
     REQUIRE(fs::is_regular_file(out));
     const std::string now = read_bytes(out);
-    if (now == earlier) return;
+    if (now == earlier) {
+      ++saw_earlier;
+      return;
+    }
     const auto json = nlohmann::json::parse(now);  // complete: parses, and is the new fit
     CHECK(json["provenance"]["correlation"] == "all");
+    ++saw_new;
   });
-  CHECK(killed >= 3);
-  CHECK(read_bytes(out) != earlier);
+  CHECK(saw_earlier >= 2);
+  CHECK(saw_new >= 2);
   check_only_temporaries(dir, {"coefficients.json"});
-  std::printf("fit --out --force killed %d times part-way; earlier file intact each time\n", killed);
+  std::printf("fit --out --force: %d file-changing calls, killed at %d of them; %d times the earlier file, "
+              "%d times the complete new one\n", kills.calls, kills.killed, saw_earlier, saw_new);
   fs::remove_all(dir);
 }
 
 TEST_CASE("killing report --force leaves the earlier report complete") {
   const fs::path dir = fresh_dir("kill-report");
+  const fs::path saved = fresh_dir("kill-report-earlier");
   const fs::path out = dir / "report";
   const std::vector<std::string> files{"index.html", "summary.json", "summary.md", "gates.junit.xml",
                                        "envelope.csv"};
-  REQUIRE(run_cli("report --no-speed --out " + out.string()).exit_code == 0);
+  REQUIRE(run_cli("report --no-speed --out " + (saved / "report").string()).exit_code == 0);
   // Mark the earlier report so that it can be told from a new one.
-  {
-    std::ofstream(out / "summary.md", std::ios::app) << "\nearlier report\n";
-  }
-  const std::string earlier_md = read_bytes(out / "summary.md");
-  bool replaced = false;
-  const int killed = kill_at_growing_delays({"report", "--no-speed", "--out", out.string(), "--force"}, [&] {
+  std::ofstream(saved / "report" / "summary.md", std::ios::app) << "\nearlier report\n";
+  const std::string earlier_md = read_bytes(saved / "report" / "summary.md");
+  const auto reset = [&] {
+    fs::remove_all(out);
+    fs::copy(saved / "report", out);
+  };
+  int saw_earlier = 0, saw_new = 0;
+  const Kills kills = kill_while_writing({"report", "--no-speed", "--out", out.string(), "--force"}, reset, [&] {
     REQUIRE(fs::is_directory(out));
     for (const auto& f : files) {
       INFO(f);
@@ -166,11 +187,13 @@ TEST_CASE("killing report --force leaves the earlier report complete") {
     const nlohmann::json summary = nlohmann::json::parse(read_bytes(out / "summary.json"));
     CHECK(summary.contains("all_gates_passed"));
     CHECK(leftovers(out, files).empty());  // one report, not a mix of two
-    if (read_bytes(out / "summary.md") != earlier_md) replaced = true;
+    ++(read_bytes(out / "summary.md") == earlier_md ? saw_earlier : saw_new);
   });
-  CHECK(killed >= 3);
-  CHECK(replaced);
+  CHECK(saw_earlier >= 2);
+  CHECK(saw_new >= 2);
   check_only_temporaries(dir, {"report"});
-  std::printf("report --force killed %d times part-way; a complete report in place each time\n", killed);
+  std::printf("report --force: %d file-changing calls, killed at %d of them; %d times the earlier report, "
+              "%d times the complete new one\n", kills.calls, kills.killed, saw_earlier, saw_new);
   fs::remove_all(dir);
+  fs::remove_all(saved);
 }
