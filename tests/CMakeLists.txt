@@ -81,3 +81,6 @@ if(ROUGHSPHERE_SANITIZE STREQUAL "thread")
     SOURCES model/test_full_sweep.cpp model/test_full_influence.cpp scenes/test_run_scene.cpp
     LIBS roughsphere::scenes)
 endif()
+
+# --- fuzz harnesses replayed over their corpus and regression inputs (hardening) ---
+add_subdirectory(fuzz)
