@@ -3,11 +3,12 @@
 #include <cstring>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 
-#include "roughsphere/datasets/toml_nesting.hpp"
+#include "roughsphere/datasets/toml_guard.hpp"
 
 namespace roughsphere::scenes {
 
@@ -24,6 +25,33 @@ void TableReader::fail_here(const std::string& key, const std::string& message) 
   throw SceneError(file_, line(), key_path(key), message);
 }
 
+namespace {
+// A key as TOML would spell it: bare when it can be (flat_slope), else quoted with escapes ("" for
+// the empty key, "a b", "tab\u0009"), so that an error always names a visible key.
+std::string spelt_key(const std::string& key) {
+  bool bare = !key.empty();
+  for (const char ch : key)
+    bare = bare && ((ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+                    ch == '_' || ch == '-');
+  if (bare) return key;
+  std::string out = "\"";
+  for (const char ch : key) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (byte < 0x20 || byte == 0x7F) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04X", static_cast<unsigned>(byte));
+      out += escaped;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+}  // namespace
+
 void TableReader::allow_only(std::initializer_list<const char*> known) const {
   for (const auto& [k, v] : table_.as_table()) {
     bool ok = false;
@@ -31,7 +59,7 @@ void TableReader::allow_only(std::initializer_list<const char*> known) const {
     if (ok) continue;
     std::string list;
     for (const char* name : known) list += (list.empty() ? "" : ", ") + std::string(name);
-    fail(k, v, "unknown key (known here: " + list + ")");
+    fail(spelt_key(k), v, "unknown key (known here: " + list + ")");
   }
 }
 
@@ -100,11 +128,9 @@ toml::value parse_toml_file(const std::string& path) {
   if (!in) throw SceneError(path, 0, "(file)", std::string("cannot be opened: ") + std::strerror(errno));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw SceneError(path, 0, "(file)", "read error");
-  // toml11 recurses once per nesting level and would overflow the stack on a deeply nested file.
-  if (const std::size_t line = datasets::toml_line_nesting_beyond(text))
-    throw SceneError(path, line, "(syntax)",
-                     "nested more than " + std::to_string(datasets::toml_nesting_limit) +
-                         " levels deep (arrays, inline tables, dotted keys): not a scene or materials file");
+  // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
+  if (const auto problem = datasets::toml_guard_problem(text))
+    throw SceneError(path, problem->line, "(syntax)", problem->message);
   try {
     std::istringstream stream(text);
     return toml::parse(stream, path);
