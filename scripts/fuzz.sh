@@ -67,11 +67,11 @@ for bin in "${binaries[@]}"; do
   options=()
   if [[ $name == hdf5 ]]; then
     # The seeds are whole HDF5 files (up to about 140 KB). Each reader probes the input in a forked
-    # child first, and the library stops a child still reading after ReadOptions::timeout_seconds
-    # (60 s) and reports a DataError. The harness calls two readers, so an input on which HDF5
-    # loops takes 2 x 60 s by design: libFuzzer's timeout lies above that, or the library's
-    # documented containment of an HDF5 hang would be reported as a hang of ours.
-    timeout=150
+    # child first, stopped after the harness's ReadOptions deadline (2 s) with a DataError. The
+    # harness calls two readers, so an input on which HDF5 loops takes 2 x 2 s by design:
+    # libFuzzer's timeout lies above that, or the library's documented containment of an HDF5
+    # hang would be reported as a hang of ours.
+    timeout=15
     options+=(-max_len=160000)
   fi
   if [[ -f $repo/fuzz/dict/$name.dict ]]; then
