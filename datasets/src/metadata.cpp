@@ -1,5 +1,8 @@
 #include "roughsphere/datasets/metadata.hpp"
 
+#include <fstream>
+#include <cstring>
+#include <cerrno>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -131,7 +134,7 @@ ImportMetadata read_metadata_toml(const std::filesystem::path& path) {
   const std::string& file = meta.file;
   if (!std::filesystem::is_regular_file(path)) throw DataError(file, 0, "no such file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(file, 0, "cannot open for reading");
+  if (!in) throw DataError(file, 0, std::string("cannot open for reading: ") + std::strerror(errno));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw DataError(file, 0, "read error");
   // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).

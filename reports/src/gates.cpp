@@ -1,5 +1,7 @@
 #include "roughsphere/reports/gates.hpp"
 
+#include <cstring>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -38,7 +40,7 @@ bool same_key(const GateRow& a, const GateRow& b) {
 
 GateTable merge_gates_file(const GateTable& base, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the gates file");
+  if (!in) throw std::runtime_error(path + ": cannot open the gates file: " + std::strerror(errno));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
   if (const auto problem = datasets::toml_guard_problem(text))
@@ -106,7 +108,7 @@ std::string baseline_key(const std::string& set, const std::string& model, Quant
 
 BaselineRms read_baseline(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the baseline summary");
+  if (!in) throw std::runtime_error(path + ": cannot open the baseline summary: " + std::strerror(errno));
   nlohmann::json j;
   try {
     in >> j;

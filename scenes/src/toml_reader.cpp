@@ -1,5 +1,7 @@
 #include "roughsphere/scenes/toml_reader.hpp"
 
+#include <cstring>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -123,7 +125,7 @@ bool TableReader::boolean(const std::string& key) const {
 
 toml::value parse_toml_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 0, "(file)", "cannot be opened");
+  if (!in) throw SceneError(path, 0, "(file)", std::string("cannot be opened: ") + std::strerror(errno));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw SceneError(path, 0, "(file)", "read error");
   // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
