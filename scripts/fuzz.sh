@@ -7,9 +7,16 @@
 #
 # usage: scripts/fuzz.sh BUILD_DIR SECONDS_PER_HARNESS [NAME...]
 #   BUILD_DIR   a build configured with CC=clang CXX=clang++ -DROUGHSPHERE_FUZZ=ON
-#   NAME        run only these harnesses (e.g. csv_import scene); default: every fuzz_* binary
+#   NAME        run only these harnesses (e.g. csv_import scene); default: every fuzz_* binary.
+#               NAME:RUNS sets that harness's execution budget (overrides ROUGHSPHERE_FUZZ_RUNS).
 # Environment: ROUGHSPHERE_FUZZ_WORK=DIR keeps the working corpora and artifacts there (created if
 # needed) instead of a fresh temporary directory that is removed when every harness passed.
+#   ROUGHSPHERE_FUZZ_SEED=N   libFuzzer's -seed (default: a new random seed each run)
+#   ROUGHSPHERE_FUZZ_RUNS=N   stop each harness after N executions (-runs); SECONDS still caps it.
+# With both set, a run is reproducible: the same code tries the same inputs in the same order, so
+# a gate built on it (scripts/harden.sh) passes or fails by the code, not by luck or machine speed
+# (a slower machine that hits the time cap tries a prefix of the same sequence). Exploratory
+# fuzzing leaves them unset and runs longer.
 set -euo pipefail
 
 if [[ $# -lt 2 ]] || ! [[ $2 =~ ^[0-9]+$ ]] || [[ $2 -eq 0 ]]; then
@@ -20,10 +27,29 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$1" && pwd)
 seconds=$2
 shift 2
+seed=${ROUGHSPHERE_FUZZ_SEED:-}
+runs=${ROUGHSPHERE_FUZZ_RUNS:-}
+for value in "$seed" "$runs"; do
+  if [[ -n $value ]] && ! [[ $value =~ ^[0-9]+$ && $value -gt 0 ]]; then
+    echo "fuzz.sh: ROUGHSPHERE_FUZZ_SEED and ROUGHSPHERE_FUZZ_RUNS must be positive integers (got '$value')" >&2
+    exit 2
+  fi
+done
 
+declare -A runs_of=()
 if [[ $# -gt 0 ]]; then
   binaries=()
-  for name in "$@"; do binaries+=("$build/bin/fuzz_$name"); done
+  for arg in "$@"; do
+    name=${arg%%:*}
+    if [[ $arg == *:* ]]; then
+      runs_of[$name]=${arg#*:}
+      if ! [[ ${runs_of[$name]} =~ ^[0-9]+$ && ${runs_of[$name]} -gt 0 ]]; then
+        echo "fuzz.sh: '$arg': the runs after ':' must be a positive integer" >&2
+        exit 2
+      fi
+    fi
+    binaries+=("$build/bin/fuzz_$name")
+  done
 else
   shopt -s nullglob
   binaries=("$build"/bin/fuzz_*)
@@ -51,6 +77,7 @@ summary=()
 for bin in "${binaries[@]}"; do
   name=$(basename "$bin")
   name=${name#fuzz_}
+  runs=${runs_of[$name]:-${ROUGHSPHERE_FUZZ_RUNS:-}}
   corpus=$work/$name/corpus
   artifacts=$work/$name/artifacts
   log=$work/$name/fuzz.log
@@ -79,10 +106,12 @@ for bin in "${binaries[@]}"; do
   if [[ -f $repo/fuzz/dict/$name.dict ]]; then
     options+=(-dict="$repo/fuzz/dict/$name.dict")
   fi
+  [[ -z $seed ]] || options+=(-seed="$seed")
+  [[ -z $runs ]] || options+=(-runs="$runs")
   options+=(-max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048
             -print_final_stats=1 -artifact_prefix="$artifacts/")
 
-  echo "=== fuzz_$name: $seconds s, corpus $(find "$corpus" -type f | wc -l) files"
+  echo "=== fuzz_$name: $seconds s${runs:+ or $runs runs}${seed:+, seed $seed}, corpus $(find "$corpus" -type f | wc -l) files"
   status=0
   "$bin" "${options[@]}" "$corpus" >"$log" 2>&1 || status=$?
 
@@ -104,12 +133,15 @@ for bin in "${binaries[@]}"; do
     result="ok"
   fi
   [[ $slow -eq 0 ]] || result="$result, $slow slow unit(s) in $artifacts"
-  line=$(printf '%-12s %10s execs %8s exec/s  %s' "$name" "${execs:-?}" "${rate:-?}" "$result")
+  if [[ -n $runs && -n ${execs:-} && $execs -lt $runs && $status -eq 0 ]]; then
+    result="$result (time cap: $execs of $runs runs)"
+  fi
+  line=$(printf '%-12s %10s execs%s %8s exec/s  %s' "$name" "${execs:-?}" "${runs:+ of $runs}" "${rate:-?}" "$result")
   echo "$line"
   summary+=("$line")
 done
 
-echo "=== summary ($seconds s per harness)"
+echo "=== summary (at most $seconds s per harness${seed:+, seed $seed})"
 printf '%s\n' "${summary[@]}"
 if [[ $failed -ne 0 ]]; then
   echo "fuzz.sh: findings kept in $work"
