@@ -20,6 +20,7 @@ add_library(roughsphere_datasets
   src/csv_export.cpp
   src/metadata.cpp
   src/toml_guard.cpp
+  src/toml_text.cpp
   src/portable_random.cpp
   src/generator.cpp
   src/synthetic_families.cpp
@@ -32,6 +33,6 @@ target_include_directories(roughsphere_datasets
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(roughsphere_datasets
-  PUBLIC roughsphere::units
-  PRIVATE roughsphere_hdf5 toml11::toml11 roughsphere_warnings)
+  PUBLIC roughsphere::units toml11::toml11  # toml_text.hpp returns a toml::value
+  PRIVATE roughsphere_hdf5 roughsphere_warnings)
 target_compile_features(roughsphere_datasets PUBLIC cxx_std_17)

@@ -13,7 +13,7 @@
 
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/number_format.hpp"
-#include "roughsphere/datasets/toml_guard.hpp"
+#include "roughsphere/datasets/toml_text.hpp"
 #include "roughsphere/units/units.hpp"
 
 namespace roughsphere::datasets {
@@ -137,18 +137,12 @@ ImportMetadata read_metadata_toml(const std::filesystem::path& path) {
   if (!in) throw DataError(file, 0, std::string("cannot open for reading: ") + std::strerror(errno));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw DataError(file, 0, "read error");
-  // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
-  if (const auto problem = toml_guard_problem(text)) throw DataError(file, problem->line, problem->message);
   toml::value root;
   try {
-    std::istringstream stream(text);
-    root = toml::parse(stream, file);
-  } catch (const toml::syntax_error& e) {
-    std::string what = e.what();
-    const auto nl = what.find('\n');
-    throw DataError(file, e.location().line(), "TOML syntax error: " + what.substr(0, nl));
-  } catch (const std::exception& e) {
-    throw DataError(file, 0, std::string("cannot read TOML: ") + e.what());
+    root = parse_toml_text(text, file);
+  } catch (const TomlTextError& e) {
+    const bool other = e.kind() == TomlTextError::Kind::other;
+    throw DataError(file, e.line(), (other ? "cannot read TOML: " : "") + std::string(e.what()));
   }
 
   for (const auto& [k, v] : root.as_table()) {

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <toml.hpp>
 
-#include "roughsphere/datasets/toml_guard.hpp"
+#include "roughsphere/datasets/toml_text.hpp"
 
 namespace roughsphere::reports {
 
@@ -42,15 +42,13 @@ GateTable merge_gates_file(const GateTable& base, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the gates file: " + std::strerror(errno));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
-  if (const auto problem = datasets::toml_guard_problem(text))
-    throw std::runtime_error(path + ":" + std::to_string(problem->line) + ": " + problem->message);
   toml::value file;
   try {
-    std::istringstream stream(text);
-    file = toml::parse(stream, path);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not a valid TOML file: " + e.what());
+    file = datasets::parse_toml_text(text, path);
+  } catch (const datasets::TomlTextError& e) {
+    const std::string where = e.line() > 0 ? path + ":" + std::to_string(e.line()) : path;
+    const bool other = e.kind() == datasets::TomlTextError::Kind::other;
+    throw std::runtime_error(where + (other ? ": not a valid TOML file: " : ": ") + e.what());
   }
   GateTable out = base;
   for (const auto& [key, value] : file.as_table()) {

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "roughsphere/datasets/toml_guard.hpp"
+#include "roughsphere/datasets/toml_text.hpp"
 
 namespace roughsphere::scenes {
 
@@ -128,17 +128,11 @@ toml::value parse_toml_file(const std::string& path) {
   if (!in) throw SceneError(path, 0, "(file)", std::string("cannot be opened: ") + std::strerror(errno));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw SceneError(path, 0, "(file)", "read error");
-  // Text that would crash toml11 (deep nesting, invalid UTF-8: see toml_guard.hpp).
-  if (const auto problem = datasets::toml_guard_problem(text))
-    throw SceneError(path, problem->line, "(syntax)", problem->message);
   try {
-    std::istringstream stream(text);
-    return toml::parse(stream, path);
-  } catch (const toml::syntax_error& e) {
-    const std::string what = e.what();
-    throw SceneError(path, e.location().line(), "(syntax)", "TOML syntax error: " + what.substr(0, what.find('\n')));
-  } catch (const std::exception& e) {
-    throw SceneError(path, 0, "(file)", e.what());
+    return datasets::parse_toml_text(text, path);
+  } catch (const datasets::TomlTextError& e) {
+    const bool syntax = e.kind() != datasets::TomlTextError::Kind::other;
+    throw SceneError(path, e.line(), syntax ? "(syntax)" : "(file)", e.what());
   }
 }
 
