@@ -16,6 +16,7 @@
 #include "roughsphere/model/contact.hpp"
 #include "roughsphere/scenes/error_envelope.hpp"
 #include "roughsphere/scenes/run_scene.hpp"
+#include "roughsphere/scenes/shipped_files.hpp"
 
 namespace {
 
@@ -63,7 +64,7 @@ Scene make_scene(double tolerance, const OutputSet& outputs) {
 }
 
 const ErrorEnvelope& envelope() {
-  static const ErrorEnvelope e = read_envelope(std::string(ROUGHSPHERE_SCENES_DIR) + "/envelope.json");
+  static const ErrorEnvelope e = read_envelope(std::string(scenes::shipped_scenes_dir()) + "/envelope.json");
   return e;
 }
 

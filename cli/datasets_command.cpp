@@ -17,13 +17,8 @@
 #include "roughsphere/datasets/store.hpp"
 #include "roughsphere/datasets/sweep_table.hpp"
 #include "roughsphere/model/invalid_input.hpp"
+#include "roughsphere/build_info.hpp"
 
-#ifndef ROUGHSPHERE_DATA_DIR
-#define ROUGHSPHERE_DATA_DIR "datasets/data"
-#endif
-#ifndef ROUGHSPHERE_VERSION
-#define ROUGHSPHERE_VERSION "unknown"
-#endif
 
 namespace roughsphere::cli {
 namespace fs = std::filesystem;
@@ -34,7 +29,7 @@ using datasets::Overwrite;
 
 std::string default_data_dir() {
   if (const char* env = std::getenv("ROUGHSPHERE_DATA_DIR"); env && *env) return env;
-  return ROUGHSPHERE_DATA_DIR;
+  return build_info::shipped_data_dir();
 }
 
 namespace {
@@ -175,7 +170,7 @@ int DatasetsCommand::run_export() const {
     throw DataError(export_file_, 0, "no set named '" + export_set_ + "'");
   }
   const std::string comment = "set '" + s->name + "' exported from " + export_file_ +
-                              " by roughsphere " ROUGHSPHERE_VERSION " (values in SI)";
+                              " by roughsphere " + build_info::version() + " (values in SI)";
   const std::string csv = datasets::to_points_csv(*s, comment);
   // Both targets are checked before either is written: a refusal leaves no half of the export.
   if (!force_)
@@ -255,7 +250,7 @@ int DatasetsCommand::run_generate() const {
   if (!fs::is_directory(out_dir_)) throw OptionError("--out", "'" + out_dir_ + "' is not a folder");
   datasets::GeneratorOptions options;
   options.master_seed = seed_;
-  options.program_version = ROUGHSPHERE_VERSION;
+  options.program_version = build_info::version();
   options.truths = datasets_truth_models();
   if (!truth_.empty()) {
     if (!options.truths.count(truth_)) {

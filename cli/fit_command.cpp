@@ -108,8 +108,8 @@ int FitCommand::run() const {
             : (report.fits.empty() ? 0 : report.fits.front().point_count);
   file.provenance["loss"] = loss_;
   file.provenance["start"] = start_file_ ? nlohmann::json(*start_file_) : nlohmann::json("paper");
-  file.provenance["git_commit"] = build_info::git_commit;
-  file.provenance["roughsphere_version"] = build_info::version;
+  file.provenance["git_commit"] = build_info::git_commit();
+  file.provenance["roughsphere_version"] = build_info::version();
   file.provenance["created_utc"] = utc_now();
 
   const bool usable = report.usable();

@@ -11,6 +11,7 @@
 #include "option_error.hpp"
 #include "progress.hpp"
 #include "roughsphere/reports/report.hpp"
+#include "roughsphere/build_info.hpp"
 
 namespace roughsphere::cli {
 namespace fs = std::filesystem;
@@ -19,7 +20,7 @@ namespace {
 
 // The shipped data: every data-set file in datasets/data, the sweep beside them, and the gates
 // file that records the shipped sets' known departures.
-const fs::path kDataDir = ROUGHSPHERE_DATA_DIR;
+const fs::path kDataDir = build_info::shipped_data_dir();
 constexpr const char* kSweepName = "full-model-sweep.h5";
 constexpr const char* kGatesName = "gates.toml";
 
@@ -80,7 +81,7 @@ int ReportCommand::run() const {
     request.coefficients = read_coefficients_file(*coefficients_).coefficients;
     request.coefficients_label = *coefficients_;
   }
-  request.generator = std::string("roughsphere ") + ROUGHSPHERE_VERSION;
+  request.generator = std::string("roughsphere ") + build_info::version();
   request.speed = !no_speed_;
   const ProgressLine progress;
   request.progress = [&progress](const std::string& s) { progress.show("report: " + s); };

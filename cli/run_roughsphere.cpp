@@ -1,4 +1,5 @@
-// roughsphere: one executable, subcommands over the libraries.
+#include "run_roughsphere.hpp"
+
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -13,8 +14,9 @@
 #include "solve_command.hpp"
 #include "sweep_command.hpp"
 
-int main(int argc, char** argv) {
-  using namespace roughsphere::cli;
+namespace roughsphere::cli {
+
+int run_roughsphere(int argc, char** argv) {
   CLI::App app{"roughsphere: a smooth elastic sphere on a rough flat (Bahrami, Yovanovich & Culham 2005)"};
   app.require_subcommand(1);
   SolveCommand solve(app);
@@ -55,12 +57,14 @@ int main(int argc, char** argv) {
   } catch (const OptionError& e) {
     std::cerr << "roughsphere: " << e.what() << '\n';
     return exit_bad_input;
-  } catch (const roughsphere::InvalidInput& e) {
+  } catch (const InvalidInput& e) {
     std::cerr << "roughsphere: " << e.what() << '\n';
     return exit_bad_input;
   } catch (const std::exception& e) {
     std::cerr << "roughsphere: internal error: " << e.what() << '\n';
-    return 4;
+    return exit_internal_error;
   }
   return exit_bad_input;
 }
+
+}  // namespace roughsphere::cli

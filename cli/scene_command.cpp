@@ -18,6 +18,8 @@
 #include "roughsphere/scenes/run_scene.hpp"
 #include "roughsphere/scenes/scene.hpp"
 #include "roughsphere/scenes/scene_error.hpp"
+#include "roughsphere/build_info.hpp"
+#include "roughsphere/scenes/shipped_files.hpp"
 
 namespace roughsphere::cli {
 
@@ -38,9 +40,9 @@ void check_target(const std::string& option, const std::string& path, bool force
 SceneCommand::SceneCommand(CLI::App& app) {
   command_ = app.add_subcommand("scene", "describe contacts in a TOML scene; get each answer from the cheapest model that meets its tolerance");
   command_->require_subcommand(1);
-  materials_ = std::string(ROUGHSPHERE_SCENES_DIR) + "/materials.toml";
-  envelope_file_ = std::string(ROUGHSPHERE_SCENES_DIR) + "/envelope.json";
-  sweep_file_ = std::string(ROUGHSPHERE_DATA_DIR) + "/full-model-sweep.h5";
+  materials_ = std::string(scenes::shipped_scenes_dir()) + "/materials.toml";
+  envelope_file_ = std::string(scenes::shipped_scenes_dir()) + "/envelope.json";
+  sweep_file_ = std::string(build_info::shipped_data_dir()) + "/full-model-sweep.h5";
 
   run_ = command_->add_subcommand("run", "answer every contact and load of a scene file");
   run_->add_option("file", scene_file_, "scene file (TOML)")->required();

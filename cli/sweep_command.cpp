@@ -18,6 +18,7 @@
 #include "roughsphere/model/constants.hpp"
 #include "roughsphere/model/sweep.hpp"
 #include "roughsphere/units/units.hpp"
+#include "roughsphere/build_info.hpp"
 
 namespace roughsphere::cli {
 namespace {
@@ -26,7 +27,7 @@ namespace {
 datasets::SweepTable to_table(const std::vector<SweepRecord>& records, const std::string& grid) {
   datasets::SweepTable t;
   t.generator = "roughsphere sweep";
-  t.version = ROUGHSPHERE_VERSION;
+  t.version = build_info::version();
   t.grid = grid;
   t.notes = "Full numerical model, CMY plastic asperities with Vickers microhardness (Eqs. 3, 5, "
             "6, 7, 10, 11). Frame: rho and E' fixed, F from tau, sigma from alpha, slope from "

@@ -15,6 +15,7 @@
 #include "roughsphere/scenes/materials.hpp"
 #include "roughsphere/scenes/scene.hpp"
 #include "roughsphere/scenes/scene_error.hpp"
+#include "roughsphere/scenes/shipped_files.hpp"
 
 namespace {
 
@@ -54,7 +55,7 @@ void check_scene(const roughsphere::scenes::Scene& s, const std::string& path) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace roughsphere;
   static const scenes::MaterialTable materials =
-      scenes::read_material_table(std::string(ROUGHSPHERE_SCENES_DIR) + "/materials.toml");
+      scenes::read_material_table(std::string(scenes::shipped_scenes_dir()) + "/materials.toml");
   const std::string path = fuzz::write_input("scene.toml", data, size).string();
   try {
     check_scene(scenes::read_scene(path, materials), path);

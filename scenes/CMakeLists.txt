@@ -17,4 +17,5 @@ target_link_libraries(roughsphere_scenes
   PUBLIC roughsphere::model roughsphere::units roughsphere::datasets toml11::toml11 nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt Threads::Threads roughsphere_warnings)
 # Where the shipped materials table and envelope data live (the defaults of `roughsphere scene`).
-target_compile_definitions(roughsphere_scenes PUBLIC ROUGHSPHERE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+configure_file(src/shipped_files.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shipped_files.cpp @ONLY)
+target_sources(roughsphere_scenes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/shipped_files.cpp)
