@@ -4,15 +4,22 @@ include(Catch)
 
 add_library(roughsphere_catch_main STATIC catch_main.cpp)
 target_link_libraries(roughsphere_catch_main PUBLIC Catch2::Catch2)
+# Catch2's runner (its whole implementation, the slowest file to compile) is not what the tests
+# measure: built without optimisation it compiles in half the time. Test code keeps the build's flags.
+target_compile_options(roughsphere_catch_main PRIVATE -O0)
+
+# The source tree and the CLI under test (test_paths.hpp). Only this file holds the clone's
+# absolute paths, so the test objects are the same in every clone (ccache reuses them in CI).
+add_library(roughsphere_test_paths STATIC test_paths.cpp)
+target_compile_definitions(roughsphere_test_paths PRIVATE
+  ROUGHSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ROUGHSPHERE_CLI="$<TARGET_FILE:roughsphere>")
 
 # roughsphere_add_test(<name> SOURCES <files...> LIBS <targets...>)
 function(roughsphere_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE roughsphere_catch_main ${T_LIBS})
-  target_compile_definitions(${name} PRIVATE
-    ROUGHSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ROUGHSPHERE_CLI="$<TARGET_FILE:roughsphere>")
+  target_link_libraries(${name} PRIVATE roughsphere_catch_main roughsphere_test_paths ${T_LIBS})
   catch_discover_tests(${name} PROPERTIES TIMEOUT 300)
 endfunction()
 

@@ -1,5 +1,5 @@
 #pragma once
-// Runs the `roughsphere` executable (path from ROUGHSPHERE_CLI) through the shell and captures its
+// Runs the `roughsphere` executable (roughsphere::test::cli_path()) through the shell and captures its
 // exit code, standard output and standard error. For the `datasets` command's tests.
 #include <sys/wait.h>
 
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "../datasets/temp_dir.hpp"
+#include "../test_paths.hpp"
 
 namespace roughsphere::test {
 
@@ -26,7 +27,7 @@ inline CliResult run_roughsphere(const std::string& args, const std::string& env
   static TempDir capture;
   const auto out = capture / "stdout.txt";
   const auto err = capture / "stderr.txt";
-  const std::string command = environment + " " + shell_quote(ROUGHSPHERE_CLI) + " " + args + " >" +
+  const std::string command = environment + " " + shell_quote(roughsphere::test::cli_path()) + " " + args + " >" +
                               shell_quote(out.string()) + " 2>" + shell_quote(err.string());
   const int status = std::system(command.c_str());
   CliResult r;

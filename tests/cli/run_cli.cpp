@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include "../test_paths.hpp"
 
 namespace roughsphere::test {
 namespace {
@@ -18,7 +19,7 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 CliRun run_cli(const std::string& arguments) {
-  return run_shell(std::string("'") + ROUGHSPHERE_CLI + "' " + arguments);
+  return run_shell(std::string("'") + roughsphere::test::cli_path() + "' " + arguments);
 }
 
 CliRun run_shell(const std::string& command_line) {

@@ -6,13 +6,14 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets_cli_runner.hpp"
+#include "../test_paths.hpp"
 
 using namespace roughsphere::test;
 using Catch::Matchers::Contains;
 
 namespace {
 
-const std::string examples = std::string(ROUGHSPHERE_SOURCE_DIR) + "/datasets/examples/";
+const std::string examples = std::string(roughsphere::test::source_dir()) + "/datasets/examples/";
 const std::string table_csv = shell_quote(examples + "example-table.csv");
 const std::string table_meta = shell_quote(examples + "example-table.toml");
 const std::string wpd_csv = shell_quote(examples + "example-wpd.csv");

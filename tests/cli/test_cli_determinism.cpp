@@ -8,6 +8,7 @@
 
 #include "run_cli.hpp"
 #include "test_files.hpp"
+#include "../test_paths.hpp"
 
 using roughsphere::test::fresh_dir;
 using roughsphere::test::read_bytes;
@@ -15,7 +16,7 @@ using roughsphere::test::run_cli;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSource = ROUGHSPHERE_SOURCE_DIR;
+const fs::path kSource = roughsphere::test::source_dir();
 
 
 }  // namespace

@@ -4,11 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
+#include "../test_paths.hpp"
 
 using roughsphere::test::run_cli;
 
 namespace {
-const std::string kData = std::string(ROUGHSPHERE_SOURCE_DIR) + "/datasets/data/";
+const std::string kData = std::string(roughsphere::test::source_dir()) + "/datasets/data/";
 std::string temp_out() {
   char name[] = "/tmp/roughsphere-fit-XXXXXX";
   const int fd = mkstemp(name);

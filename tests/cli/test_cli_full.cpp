@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include "../test_paths.hpp"
 
 namespace {
 
@@ -19,7 +20,7 @@ struct Run {
 
 // Runs the CLI with arguments through the shell; stdout captured, stderr merged when asked.
 Run run(const std::string& args, bool merge_stderr = false) {
-  const std::string cmd = std::string(ROUGHSPHERE_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  const std::string cmd = std::string(roughsphere::test::cli_path()) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   Run r;
   FILE* pipe = popen(cmd.c_str(), "r");
   REQUIRE(pipe != nullptr);

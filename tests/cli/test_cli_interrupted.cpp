@@ -20,6 +20,7 @@
 #include "file_call_killer.hpp"
 #include "run_cli.hpp"
 #include "test_files.hpp"
+#include "../test_paths.hpp"
 
 using roughsphere::test::fresh_dir;
 using roughsphere::test::read_bytes;
@@ -27,7 +28,7 @@ using roughsphere::test::run_cli;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSource = ROUGHSPHERE_SOURCE_DIR;
+const fs::path kSource = roughsphere::test::source_dir();
 
 
 
@@ -62,14 +63,14 @@ struct Kills {
 Kills kill_while_writing(const std::vector<std::string>& args, const std::function<void()>& reset,
                          const std::function<void()>& check) {
   reset();
-  const roughsphere::test::TracedRun whole = roughsphere::test::run_killed_at_file_call(ROUGHSPHERE_CLI, args, 0);
+  const roughsphere::test::TracedRun whole = roughsphere::test::run_killed_at_file_call(roughsphere::test::cli_path(), args, 0);
   REQUIRE(whole.finished);
   check();
   Kills kills;
   kills.calls = static_cast<int>(whole.file_calls.size());
   for (int at : kill_points(whole.file_calls)) {
     reset();
-    const roughsphere::test::TracedRun run = roughsphere::test::run_killed_at_file_call(ROUGHSPHERE_CLI, args, at);
+    const roughsphere::test::TracedRun run = roughsphere::test::run_killed_at_file_call(roughsphere::test::cli_path(), args, at);
     INFO("killed on entry to file-changing call " << at << " of " << kills.calls);
     CHECK_FALSE(run.finished);
     check();

@@ -14,12 +14,13 @@
 #include <vector>
 
 #include "run_cli.hpp"
+#include "../test_paths.hpp"
 
 using roughsphere::test::run_shell;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSource = ROUGHSPHERE_SOURCE_DIR;
+const fs::path kSource = roughsphere::test::source_dir();
 constexpr unsigned kNobody = 65534;
 
 struct Sandbox {
@@ -34,7 +35,7 @@ Sandbox make_sandbox() {
   REQUIRE(mkdtemp(pattern.data()));
   box.dir = pattern;
   fs::permissions(box.dir, fs::perms::all);  // nobody lists and writes here; only the test's files are special
-  fs::copy_file(ROUGHSPHERE_CLI, box.dir / "roughsphere");
+  fs::copy_file(roughsphere::test::cli_path(), box.dir / "roughsphere");
   for (const char* f : {"datasets/data/synthetic-greenwood-tripp.h5", "datasets/data/full-model-sweep.h5",
                         "scenes/materials.toml", "scenes/envelope.json", "scenes/examples/light-load-probe.toml",
                         "datasets/examples/example-table.csv", "datasets/examples/example-table.toml"})

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "run_cli.hpp"
+#include "../test_paths.hpp"
 
 using roughsphere::test::run_cli;
 namespace fs = std::filesystem;
@@ -20,7 +21,7 @@ fs::path fresh_dir(const std::string& tag) {
   REQUIRE(mkdtemp(pattern.data()));
   return pattern;
 }
-std::string example(const char* name) { return std::string(ROUGHSPHERE_SOURCE_DIR) + "/scenes/examples/" + name; }
+std::string example(const char* name) { return std::string(roughsphere::test::source_dir()) + "/scenes/examples/" + name; }
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -104,6 +105,6 @@ TEST_CASE("scene envelope regenerates the shipped envelope data byte for byte") 
   const auto run = run_cli("scene envelope --out " + out);
   INFO(run.err);
   REQUIRE(run.exit_code == 0);
-  CHECK(slurp(out) == slurp(std::string(ROUGHSPHERE_SOURCE_DIR) + "/scenes/envelope.json"));
+  CHECK(slurp(out) == slurp(std::string(roughsphere::test::source_dir()) + "/scenes/envelope.json"));
   fs::remove_all(dir);
 }

@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "run_cli.hpp"
+#include "../test_paths.hpp"
 
 using roughsphere::test::run_cli;
 namespace fs = std::filesystem;
@@ -17,7 +18,7 @@ std::string bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
-const fs::path kData = fs::path(ROUGHSPHERE_SOURCE_DIR) / "datasets" / "data";
+const fs::path kData = fs::path(roughsphere::test::source_dir()) / "datasets" / "data";
 }  // namespace
 
 TEST_CASE("the shipped synthetic sets and the sweep regenerate byte for byte") {

@@ -9,12 +9,13 @@
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/store.hpp"
 #include "roughsphere/datasets/sweep_table.hpp"
+#include "../test_paths.hpp"
 
 using namespace roughsphere;
 using Catch::Matchers::Contains;
 
 TEST_CASE("every shipped data file passes schema validation", "[datasets][shipped]") {
-  const std::filesystem::path dir = std::filesystem::path(ROUGHSPHERE_SOURCE_DIR) / "datasets" / "data";
+  const std::filesystem::path dir = std::filesystem::path(roughsphere::test::source_dir()) / "datasets" / "data";
   std::vector<std::filesystem::path> files;
   if (std::filesystem::is_directory(dir))
     for (const auto& e : std::filesystem::directory_iterator(dir))

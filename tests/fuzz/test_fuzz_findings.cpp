@@ -20,6 +20,7 @@
 #include "roughsphere/scenes/scene.hpp"
 #include "roughsphere/scenes/scene_error.hpp"
 #include "roughsphere/units/units.hpp"
+#include "../test_paths.hpp"
 
 using namespace roughsphere;
 using Catch::Matchers::Contains;
@@ -34,7 +35,7 @@ std::string repeat(const std::string& s, std::size_t n) {
 }
 
 std::string shipped(const std::string& relative) {
-  return std::string(ROUGHSPHERE_SOURCE_DIR) + "/" + relative;
+  return std::string(roughsphere::test::source_dir()) + "/" + relative;
 }
 
 std::string slurp(const std::string& path) { return test::read_bytes(path); }

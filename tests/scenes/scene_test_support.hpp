@@ -12,10 +12,11 @@
 #include "roughsphere/scenes/error_envelope.hpp"
 #include "roughsphere/scenes/materials.hpp"
 #include "roughsphere/scenes/scene.hpp"
+#include "../test_paths.hpp"
 
 namespace roughsphere::test {
 
-inline std::string shipped(const std::string& name) { return std::string(ROUGHSPHERE_SOURCE_DIR) + "/scenes/" + name; }
+inline std::string shipped(const std::string& name) { return std::string(roughsphere::test::source_dir()) + "/scenes/" + name; }
 
 inline const scenes::MaterialTable& shipped_materials() {
   static const scenes::MaterialTable t = scenes::read_material_table(shipped("materials.toml"));
