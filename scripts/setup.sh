@@ -18,6 +18,7 @@ packages=(
   gnuplot-nox          # reports: SVG plots
   chromium             # tests: the report page rendered headless
   clang libclang-rt-14-dev  # scripts/harden.sh: ASan/UBSan build and the libFuzzer harnesses
+  ccache               # scripts/compiler_cache.sh: unchanged files are not compiled again
 )
 
 missing=()
