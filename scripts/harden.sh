@@ -38,10 +38,11 @@ cmake --build build-tsan -j "$jobs" --target test_threads
 step "parallel sweep and scene runs under TSan"
 ctest --test-dir build-tsan --no-tests=error --output-on-failure -j "$jobs" -R 'deterministic|safe across threads'
 
-step "fuzzers: fixed seed, fixed executions (about 10 s each on 2 cores)"
-# Budgets from the measured rates under ASan (units, CSV, WebPlotDigitizer about 8000 inputs/s;
-# scene about 900/s; hdf5 about 15/s, since each input forks two reader processes).
-budgets=(units:80000 csv_import:80000 wpd_import:80000 scene:8000 hdf5:150)
+step "fuzzers: fixed seed, fixed executions (about 12 s each on 2 cores)"
+# Budgets from the rates measured in this step (2 cores, ASan with stack-use-after-return): units
+# 5000 inputs/s, CSV 3000/s, WebPlotDigitizer 3200/s, scene 530/s, hdf5 5/s (each input forks two
+# reader processes).
+budgets=(units:60000 csv_import:36000 wpd_import:36000 scene:6000 hdf5:60)
 for bin in build-asan/bin/fuzz_*; do   # a new harness must get a budget here, or CI fails
   name=${bin##*/fuzz_}
   printf '%s\n' "${budgets[@]}" | grep -qx "$name:[0-9]*" ||
