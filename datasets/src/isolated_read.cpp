@@ -1,10 +1,14 @@
 #include "isolated_read.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <climits>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -28,16 +32,30 @@ void write_all(int fd, const std::string& text) {
   }
 }
 
-std::string read_all(int fd) {
-  std::string out;
+// Appends what the child writes to `out` until it closes the pipe (true) or `deadline` passes
+// (false). The parent keeps its own deadline: the child's alarm() stops a reader that loops, but
+// not a child that is stopped, or one whose signals something managed to block or ignore.
+bool read_report(int fd, std::chrono::steady_clock::time_point deadline, std::string& out) {
+  using std::chrono::milliseconds;
   char buffer[4096];
   for (;;) {
+    const auto left = std::chrono::ceil<milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd ready{fd, POLLIN, 0};
+    const int n_ready = ::poll(&ready, 1, static_cast<int>(std::min<long long>(left.count(), INT_MAX)));
+    if (n_ready < 0 && errno == EINTR) continue;
+    if (n_ready == 0) return false;
+    if (n_ready < 0) return true;  // cannot wait on the pipe: take what came and the exit status
     const ssize_t n = ::read(fd, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
+    if (n <= 0) return true;
     out.append(buffer, static_cast<std::size_t>(n));
   }
-  return out;
+}
+
+std::string did_not_finish(unsigned timeout_seconds) {
+  return "the HDF5 library did not finish reading within " + std::to_string(timeout_seconds) +
+         " s: the file is corrupt";
 }
 
 // The child's report, one tag byte and its text: 'R' alone when the reader succeeded (exit status
@@ -48,7 +66,15 @@ std::string read_all(int fd) {
 [[noreturn]] void child(int fd, const std::function<void()>& reader, unsigned timeout_seconds) {
   // Crash signals must kill the child, whatever handlers the parent installed (a test framework's,
   // say); its output must not mix with the parent's (glibc's "stack smashing detected" etc.).
-  for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGALRM}) std::signal(sig, SIG_DFL);
+  // They must also be delivered: a child inherits the signal mask of the thread that forked it,
+  // and a program that blocks SIGALRM in that thread would otherwise never stop a looping reader.
+  sigset_t fatal;
+  sigemptyset(&fatal);
+  for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGALRM}) {
+    std::signal(sig, SIG_DFL);
+    sigaddset(&fatal, sig);
+  }
+  ::sigprocmask(SIG_UNBLOCK, &fatal, nullptr);
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) {
     ::dup2(devnull, STDOUT_FILENO);
@@ -102,18 +128,22 @@ void probe_in_child(const std::string& file, const std::function<void()>& reader
     child(fds[1], reader, options.timeout_seconds);
   }
   ::close(fds[1]);
-  const std::string report = read_all(fds[0]);
+  // One second of grace beyond the child's own alarm, which normally ends it first.
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(options.timeout_seconds + 1);
+  std::string report;
+  const bool finished = read_report(fds[0], deadline, report);
   ::close(fds[0]);
+  if (!finished) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (!finished) throw DataError(file, 0, did_not_finish(options.timeout_seconds));
   const char tag = report.empty() ? '\0' : report.front();
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && report == "R") return;
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    if (sig == SIGALRM)
-      throw DataError(file, 0, "the HDF5 library did not finish reading within " +
-                                   std::to_string(options.timeout_seconds) + " s: the file is corrupt");
+    if (sig == SIGALRM) throw DataError(file, 0, did_not_finish(options.timeout_seconds));
     throw DataError(file, 0, std::string("the HDF5 library crashed reading this file (signal ") +
                                  std::to_string(sig) + ", " + ::strsignal(sig) + "): the file is corrupt");
   }

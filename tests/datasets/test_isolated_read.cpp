@@ -1,6 +1,8 @@
 // A crash or hang of the HDF5 library on a corrupt file must become a DataError, not take the
 // caller down: the reader runs first in a child process (datasets/src/isolated_read.hpp).
 #include <catch2/catch.hpp>
+#include <pthread.h>
+
 #include <csignal>
 
 #include "../../datasets/src/isolated_read.hpp"
@@ -37,6 +39,31 @@ TEST_CASE("probe_in_child turns crashes, hangs and errors of a reader into DataE
                     Contains("f.h5: cannot read (corrupt file?)"));
   // Isolation off: the reader is not run here at all (the caller reads in process).
   CHECK_NOTHROW(datasets::detail::probe_in_child("f.h5", [] { std::raise(SIGSEGV); }, ReadOptions{false, 1}));
+}
+
+// Before, only the child's alarm(timeout) bounded a read: each reader below made the caller wait
+// forever (a stopped child ignores SIGALRM; a blocked or ignored SIGALRM never ends it).
+TEST_CASE("a reader that escapes the child's alarm is still stopped by the caller's deadline",
+          "[datasets][corrupt]") {
+  const ReadOptions quick{true, 1};
+  const std::string message = "f.h5: the HDF5 library did not finish reading within 1 s";
+  const auto loop = [] { for (volatile int i = 0;; i = i + 1) {} };
+  SECTION("SIGALRM blocked in the calling thread (inherited by the child)") {
+    sigset_t alarm_only, before;
+    sigemptyset(&alarm_only);
+    sigaddset(&alarm_only, SIGALRM);
+    ::pthread_sigmask(SIG_BLOCK, &alarm_only, &before);
+    CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", loop, quick), Contains(message));
+    ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  }
+  SECTION("the reader ignores SIGALRM") {
+    CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [loop] { std::signal(SIGALRM, SIG_IGN); loop(); }, quick),
+                      Contains(message));
+  }
+  SECTION("the reader stops itself") {
+    CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { std::raise(SIGSTOP); }, quick),
+                      Contains(message));
+  }
 }
 
 TEST_CASE("a byte flipped anywhere in a file gives a result or a DataError, never a crash",

@@ -11,7 +11,8 @@ struct ReadOptions {
   /// starting worker threads: a child forked from a multithreaded process inherits only the
   /// calling thread. Turn off only for debugging, or set ROUGHSPHERE_HDF5_IN_PROCESS=1.
   bool isolate = true;
-  /// A child still reading after this long is stopped and the file reported as unreadable.
+  /// A child still reading after this long is stopped and the file reported as unreadable (by
+  /// its own alarm; the caller kills it one second later if that did not end it).
   unsigned timeout_seconds = 60;
 };
 
