@@ -91,7 +91,11 @@ TEST_CASE("a gates file gives a set its own bound with a reason, and refuses one
   const std::string bad_quantity = write_temp(
       "[[gate]]\nmodel = \"compact\"\nquantity = \"radius\"\nset = \"x\"\nmax_rms = 0.05\n");
   CHECK_THROWS_WITH(merge_gates_file(default_gates(), bad_quantity), Catch::Contains("radius"));
-  for (const auto& f : {good, no_reason, typo, bad_quantity}) std::remove(f.c_str());
+  // A syntax error on line 3 (the shared TOML parse, datasets::parse_toml_text): file and line.
+  const std::string syntax = write_temp("[[gate]]\nmodel = \"compact\"\nquantity = = \"radius\"\n");
+  CHECK_THROWS_WITH(merge_gates_file(default_gates(), syntax),
+                    Catch::StartsWith(syntax + ":3: TOML syntax error"));
+  for (const auto& f : {good, no_reason, typo, bad_quantity, syntax}) std::remove(f.c_str());
 }
 
 TEST_CASE("the baseline gate catches a regression that stays within the absolute bound") {
