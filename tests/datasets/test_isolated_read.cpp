@@ -2,6 +2,7 @@
 // caller down: the reader runs first in a child process (datasets/src/isolated_read.hpp).
 #include <catch2/catch.hpp>
 #include <pthread.h>
+#include <unistd.h>
 
 #include <csignal>
 
@@ -25,7 +26,8 @@ TEST_CASE("probe_in_child turns crashes, hangs and errors of a reader into DataE
                     Contains("f.h5: the HDF5 library crashed reading this file (signal 11"));
   CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { std::abort(); }, quick),
                     Contains("crashed") && Contains("signal 6"));
-  CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { for (volatile int i = 0;; i = i + 1) {} }, quick),
+  // A busy loop (unsigned: a signed counter would overflow, which UBSan ends with exit status 1).
+  CHECK_THROWS_WITH(datasets::detail::probe_in_child("f.h5", [] { for (volatile unsigned i = 0;; i = i + 1u) {} }, quick),
                     Contains("f.h5: the HDF5 library did not finish reading within 1 s"));
   try {
     datasets::detail::probe_in_child("f.h5", [] { throw DataError("f.h5", 7, "bad cell"); }, quick);
@@ -47,7 +49,10 @@ TEST_CASE("a reader that escapes the child's alarm is still stopped by the calle
           "[datasets][corrupt]") {
   const ReadOptions quick{true, 1};
   const std::string message = "f.h5: the HDF5 library did not finish reading within 1 s";
-  const auto loop = [] { for (volatile int i = 0;; i = i + 1) {} };
+  // Waits forever (until a signal's default action ends it; ignored and blocked ones do not).
+  const auto loop = [] {
+    for (;;) ::pause();
+  };
   SECTION("SIGALRM blocked in the calling thread (inherited by the child)") {
     sigset_t alarm_only, before;
     sigemptyset(&alarm_only);
