@@ -242,7 +242,8 @@ std::string toml_string(const std::string& s) {
       case '\t': out += "\\t"; break;
       case '\r': out += "\\r"; break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) {
+        // TOML 1.0: every control character but tab is escaped in a basic string, DEL included.
+        if (static_cast<unsigned char>(c) < 0x20 || c == '\x7f') {
           char buf[8];
           std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
           out += buf;

@@ -251,6 +251,23 @@ TEST_CASE("import then export round-trips the numbers exactly", "[datasets][impo
   CHECK_THAT(test::read_bytes(csv2), Contains("\n9.81,3e-04,2.7182818284590453e-06,5e-08\n"));
 }
 
+// TOML 1.0 requires every control character but tab to be escaped in a basic string, DEL (U+007F)
+// included. Before, the export wrote DEL raw, and its own import refused the file (found by hand:
+// notes = "DEL\u007F..." survived import and the store, then broke the round trip).
+TEST_CASE("text attributes with control characters survive export and import", "[datasets][export]") {
+  test::TempDir dir;
+  const auto toml = dir / "meta.toml";
+  test::write_text(toml, good_metadata);
+  datasets::DataSet set = datasets::read_metadata_toml(toml).set;
+  std::string every_control;
+  for (int c = 1; c < 0x20; ++c) every_control += static_cast<char>(c);
+  every_control += '\x7f';
+  set.notes = "a" + every_control + "\"\\z";
+  const auto toml2 = dir / "exported.toml";
+  test::write_text(toml2, datasets::to_metadata_toml(set));
+  CHECK(datasets::read_metadata_toml(toml2).set.notes == set.notes);
+}
+
 TEST_CASE("shortest_repr reads back to the same double", "[datasets][export]") {
   for (const double x : {0.1, 1.0 / 3.0, 2.07e11, 1e-300, 5e-324, 123456789.125, -0.23,
                          std::nextafter(1.0, 2.0)}) {
