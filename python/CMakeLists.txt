@@ -14,15 +14,27 @@ find_package(pybind11 2.6 REQUIRED CONFIG)
 # The libraries the module links are static: they must be position-independent to go into a
 # shared object.
 set_target_properties(roughsphere_parameter_ranges roughsphere_model roughsphere_units roughsphere_datasets roughsphere_fitting
-  PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  roughsphere_reports PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The CLI's JSON writers the module returns as Python objects, compiled into it (the CLI's own
+# files, not copies): `solve --json`'s "u_num" and "uncertainty" objects, and `datasets show
+# --json`'s set (which computes each point's alpha and tau through the CLI's contact_of).
+set(_rs_cli ${PROJECT_SOURCE_DIR}/cli)
+add_library(roughsphere_python_cli_json OBJECT
+  ${_rs_cli}/uncertainty_output.cpp ${_rs_cli}/datasets_summary.cpp ${_rs_cli}/datasets_truth.cpp)
+set_target_properties(roughsphere_python_cli_json PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(roughsphere_python_cli_json PUBLIC ${_rs_cli})
+target_link_libraries(roughsphere_python_cli_json PUBLIC roughsphere::model roughsphere::datasets roughsphere::reports
+  nlohmann_json::nlohmann_json fmt::fmt PRIVATE roughsphere_warnings)
 
 # NO_EXTRAS: no link-time optimisation (it doubled the link time; the libraries are not LTO-built).
-pybind11_add_module(roughsphere_python MODULE NO_EXTRAS src/module.cpp src/contact_models.cpp src/data_and_fit.cpp)
+pybind11_add_module(roughsphere_python MODULE NO_EXTRAS src/module.cpp src/contact_models.cpp src/data_and_fit.cpp
+  src/uncertainty_bindings.cpp)
 set_target_properties(roughsphere_python PROPERTIES
   OUTPUT_NAME roughsphere
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(roughsphere_python PRIVATE roughsphere::model roughsphere::datasets roughsphere::fitting
-  roughsphere_warnings)
+  roughsphere_python_cli_json roughsphere_warnings)
 
 set(ROUGHSPHERE_PYTHON_INSTALL_DIR
   "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"

@@ -25,11 +25,15 @@
 #include "bindings.hpp"
 #include "roughsphere/model/compact.hpp"
 #include "roughsphere/model/contact.hpp"
+#include "roughsphere/model/extended.hpp"
 #include "roughsphere/model/full_model.hpp"
+#include "roughsphere/model/grid_convergence.hpp"
 #include "roughsphere/model/groups.hpp"
 #include "roughsphere/model/hertz.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 #include "roughsphere/model/parallel_for.hpp"
+#include "roughsphere/model/parameter_ranges.hpp"
+#include "uncertainty_bindings.hpp"
 
 namespace roughsphere::python {
 namespace {
@@ -45,6 +49,15 @@ const std::vector<std::string> kContractFields{
 const std::vector<std::string> kFullModelFields{
     "iterations", "load_residual", "nodes", "seconds", "edge_pressure_ratio", "domain_radius_m",
     "omega_b_center_m", "u0_m", "min_lambda", "lambda_star"};
+// The extended model's fields beyond the contract (`solve --model extended --json`).
+const std::vector<std::string> kExtendedFields{"h", "hardness_ratio"};
+// u_num of full and gt solves: the numbers of the CLI's "u_num" object, one field each
+// ("u_num.P0_Pa", ...), NaN when the grid convergence is not available or not asked for.
+const std::vector<std::string> kGridFields = [] {
+  std::vector<std::string> f;
+  for (int k = 0; k < uncertainty::n_outputs; ++k) f.push_back(std::string("u_num.") + uncertainty::output_name(k));
+  return f;
+}();
 // The contact inputs every model takes first, named as the `inputs` keys of the CLI's JSON.
 const std::vector<std::string> kContactInputs{"rho_m", "Eprime_Pa", "sigma_m", "m", "F_N"};
 
@@ -64,7 +77,15 @@ using Evaluate = std::function<void(const double* in, double* row, SolveReport& 
 struct CallOptions {
   FullModelOptions full;
   CompactOptions compact;
+  bool u_num = false;  ///< full, gt: the grid convergence of each usable solve (two more solves)
+  /// A scalar call's grid convergence, for the CLI's complete "u_num" object; null for arrays.
+  std::optional<FullModelGridConvergence>* scalar_grid = nullptr;
 };
+
+// Call-wide parameters: an error in one of them is not an element's (no index in the message).
+bool call_wide(const std::string& parameter) {
+  return parameter == "tolerance" || parameter == "intervals" || parameter == "max_iterations";
+}
 
 struct ModelEntry {
   const char* name;
@@ -123,38 +144,75 @@ Evaluate compact(const CallOptions& o) {
   };
 }
 
+// Inputs after the contact of full and extended: c1_Pa, c2, H_mic_Pa (NaN when not given: c1
+// and c2 then).
+MicrohardnessParameters hardness_of(const double* in) {
+  return std::isnan(in[7]) ? MicrohardnessParameters{in[5], in[6]} : MicrohardnessParameters::constant(in[7]);
+}
+
+// The u_num fields after the full model's: the grid convergence of a usable solve, as
+// `solve --json` computes it (grid_convergence.hpp), when asked for.
+template <class Grid>
+void write_grid(const CallOptions& o, const FullModelResult& r, Grid grid, double* row) {
+  std::fill(row, row + uncertainty::n_outputs, kNaN);
+  if (!o.u_num || !r.report.usable()) return;
+  const FullModelGridConvergence g = grid();
+  if (g.available) std::copy(g.u_num.begin(), g.u_num.end(), row);
+  if (o.scalar_grid) *o.scalar_grid = g;
+}
+
 Evaluate full(const CallOptions& o) {
-  // Inputs after the contact: c1_Pa, c2, H_mic_Pa (NaN when not given: c1 and c2 then).
-  return [options = o.full](const double* in, double* row, SolveReport& report) {
-    const MicrohardnessParameters hardness = std::isnan(in[7])
-                                                 ? MicrohardnessParameters{in[5], in[6]}
-                                                 : MicrohardnessParameters::constant(in[7]);
-    const FullModelResult r = solve_plastic(contact_of(in), hardness, options);
+  return [o](const double* in, double* row, SolveReport& report) {
+    const ContactParameters c = contact_of(in);
+    const MicrohardnessParameters hardness = hardness_of(in);
+    const FullModelResult r = solve_plastic(c, hardness, o.full);
     write_full_model(r, row);
+    write_grid(o, r, [&] { return plastic_grid_convergence(c, hardness, o.full, r); },
+               row + kContractFields.size() + kFullModelFields.size());
     report = r.report;
   };
 }
 
 Evaluate greenwood_tripp(const CallOptions& o) {
   // Inputs after the contact: mu, or eta_per_m2 and beta_m (mu NaN then).
-  return [options = o.full](const double* in, double* row, SolveReport& report) {
+  return [o](const double* in, double* row, SolveReport& report) {
+    const ContactParameters c = contact_of(in);
     const GreenwoodTrippParameters summits =
         std::isnan(in[5]) ? GreenwoodTrippParameters{0.0, in[6], in[7]}
                           : GreenwoodTrippParameters{in[5], 0.0, 0.0};
-    const FullModelResult r = solve_greenwood_tripp(contact_of(in), summits, options);
+    const FullModelResult r = solve_greenwood_tripp(c, summits, o.full);
     write_full_model(r, row);
+    write_grid(o, r, [&] { return greenwood_tripp_grid_convergence(c, summits, o.full, r); },
+               row + kContractFields.size() + kFullModelFields.size());
     report = r.report;
   };
 }
 
-// THE list of models. A new model (extended, issue 15) is one more entry here plus its
-// m.def(...) in register_contact_models.
+Evaluate extended(const CallOptions&) {
+  // The shipped coefficients (`solve --model extended` without --coefficients).
+  return [](const double* in, double* row, SolveReport& report) {
+    const ExtendedResult r = extended_model(contact_of(in), hardness_of(in));
+    row = write_contract(r, row);
+    row[0] = r.h;
+    row[1] = r.hardness_ratio;
+    report = r.report;
+  };
+}
+
+std::vector<std::string> joined(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// THE list of models. A new model is one more entry here plus its m.def(...) in
+// register_contact_models.
 const std::vector<ModelEntry>& models() {
   static const std::vector<ModelEntry> entries{
       {"hertz", {}, {}, hertz_model},
       {"compact", {}, {}, compact},
-      {"full", {"c1_Pa", "c2", "H_mic_Pa"}, kFullModelFields, full},
-      {"gt", {"mu", "eta_per_m2", "beta_m"}, kFullModelFields, greenwood_tripp},
+      {"extended", {"c1_Pa", "c2", "H_mic_Pa"}, kExtendedFields, extended},
+      {"full", {"c1_Pa", "c2", "H_mic_Pa"}, joined(kFullModelFields, kGridFields), full},
+      {"gt", {"mu", "eta_per_m2", "beta_m"}, joined(kFullModelFields, kGridFields), greenwood_tripp},
   };
   return entries;
 }
@@ -267,15 +325,15 @@ py::object status_strings(const py::array_t<std::int8_t>& codes) {
   return names[codes];
 }
 
-py::object run(const ModelEntry& entry, const std::vector<py::object>& values, const CallOptions& options,
+py::object run(const ModelEntry& entry, const std::vector<py::object>& values, CallOptions options,
                int threads) {
-  std::vector<std::string> names = kContactInputs;
-  names.insert(names.end(), entry.inputs.begin(), entry.inputs.end());
-  std::vector<std::string> fields = kContractFields;
-  fields.insert(fields.end(), entry.fields.begin(), entry.fields.end());
+  const std::vector<std::string> names = joined(kContactInputs, entry.inputs);
+  const std::vector<std::string> fields = joined(kContractFields, entry.fields);
+  const Inputs in = broadcast(names, values);
+  std::optional<FullModelGridConvergence> scalar_grid;
+  if (in.scalar_call) options.scalar_grid = &scalar_grid;
   const Evaluate evaluate = entry.make(options);
 
-  const Inputs in = broadcast(names, values);
   const std::size_t width = fields.size(), n = in.size;
   // The outputs, written in place by the workers: one array per field (or one number each for
   // a scalar call) and the status codes.
@@ -341,22 +399,33 @@ py::object run(const ModelEntry& entry, const std::vector<py::object>& values, c
 
   if (error.any) {
     std::string text = (error.parameter.empty() ? "" : python_name(error.parameter) + ": ") + error.message;
-    if (!in.scalar_call) text += " (element " + element_index(in.shape, error.index) + ")";
+    if (!in.scalar_call && !call_wide(error.parameter))
+      text += " (element " + element_index(in.shape, error.index) + ")";
     if (error.invalid_input) throw py::value_error(text);
     throw std::runtime_error(text);
   }
 
   py::object result = new_result();
   py::setattr(result, "model", py::str(entry.name));
-  py::dict inputs;
+  py::dict inputs, u_num;  // u_num: the "u_num." fields of an array call, by output
+  bool has_u_num = false;
+  auto set_field = [&](std::size_t f, py::object value) {
+    static const std::string prefix = "u_num.";
+    if (fields[f].compare(0, prefix.size(), prefix) == 0) {
+      u_num[fields[f].substr(prefix.size()).c_str()] = value;
+      has_u_num = true;
+    } else {
+      py::setattr(result, fields[f].c_str(), value);
+    }
+  };
   if (in.scalar_call) {
-    for (std::size_t f = 0; f < width; ++f) py::setattr(result, fields[f].c_str(), py::float_(scalar_out[f]));
+    for (std::size_t f = 0; f < width; ++f) set_field(f, py::float_(scalar_out[f]));
     py::setattr(result, "status", py::str(std::string(to_string(static_cast<Status>(scalar_code)))));
     py::setattr(result, "message", py::str(messages.count(0) ? messages[0] : std::string()));
     for (std::size_t k = 0; k < kContactInputs.size(); ++k) inputs[kContactInputs[k].c_str()] = in.at(k, 0);
   } else {
     py::module_ np = py::module_::import("numpy");
-    for (std::size_t f = 0; f < width; ++f) py::setattr(result, fields[f].c_str(), columns[f]);
+    for (std::size_t f = 0; f < width; ++f) set_field(f, columns[f]);
     py::setattr(result, "status", status_strings(codes_array));
     py::array message = np.attr("full")(py::cast(in.shape), py::str(""), "object");
     py::object flat = message.attr("reshape")(-1);
@@ -366,6 +435,14 @@ py::object run(const ModelEntry& entry, const std::vector<py::object>& values, c
       inputs[kContactInputs[k].c_str()] = np.attr("broadcast_to")(in.arrays[k], py::cast(in.shape));
   }
   py::setattr(result, "inputs", inputs);
+  if (has_u_num) {
+    // A scalar call: the CLI's complete object (None when the solve is not usable, where the CLI
+    // prints none); an array call: the standard uncertainties per output, NaN where unavailable.
+    py::object value = py::none();
+    if (in.scalar_call && scalar_grid) value = grid_convergence_to_python(*scalar_grid);
+    else if (!in.scalar_call && options.u_num) value = u_num;
+    py::setattr(result, "u_num", value);
+  }
   return result;
 }
 
@@ -384,61 +461,158 @@ bool exactly_one(bool single, bool first, bool second) {
 
 py::object nan_if_none(const py::object& v) { return v.is_none() ? py::object(py::float_(kNaN)) : v; }
 
+// The worker threads of an array call, in the bounds of the CLI's --threads (sweep, scene run).
+// Any Python integer is checked (also one too large for a C int), in the ranges table's wording.
+int thread_count(const py::object& threads) {
+  static constexpr ranges::Range range{"threads", "", 0.0, 1024.0, false, false, "worker threads; 0 takes one per core"};
+  py::int_ n;
+  try {
+    n = py::module_::import("operator").attr("index")(threads);
+  } catch (const py::error_already_set&) {
+    throw py::value_error("threads: " + std::string(py::repr(threads)) + " is not an integer");
+  }
+  if (n < py::int_(0) || n > py::int_(1024))
+    throw py::value_error("threads: threads = " + std::string(py::str(n)) + " is outside " + ranges::allowed(range) +
+                          " (" + std::string(range.reason) + ")");
+  return n.cast<int>();
+}
+
+// The keyword arguments of the input-uncertainty propagation, shared by every model call.
+PropagationRequest propagation_request(py::object u, std::string method, int samples, std::uint64_t seed) {
+  return {std::move(u), std::move(method), samples, seed};
+}
+
+// The call's given inputs (Python name, value), the contact's first: what the propagation varies.
+using NamedInputs = std::vector<std::pair<std::string, py::object>>;
+NamedInputs named(const std::vector<py::object>& contact, NamedInputs more = {}) {
+  NamedInputs out;
+  for (std::size_t k = 0; k < kContactInputs.size(); ++k) out.emplace_back(kContactInputs[k], contact[k]);
+  for (auto& [name, value] : more)
+    if (!value.is_none()) out.emplace_back(name, value);
+  return out;
+}
+
+// Adds `uncertainty` (the CLI's object) to a result when the call asks for a propagation.
+void add_propagation(py::object& result, uncertainty::Model model, const NamedInputs& inputs,
+                     const PropagationRequest& request, const CallOptions& o) {
+  if (request.u.is_none()) return;
+  py::setattr(result, "uncertainty", propagate_to_python(model, inputs, request, o.compact, o.full));
+}
+
+CallOptions full_call_options(double tolerance, std::optional<int> nodes, int max_iterations, bool u_num) {
+  CallOptions o;
+  o.full = full_options(tolerance, nodes, max_iterations);
+  o.u_num = u_num;
+  // Checked once for the call, so that a bad option is not reported against an array element.
+  try {
+    ranges::require(ranges::tolerance, tolerance);
+  } catch (const InvalidInput& e) {
+    throw py::value_error(std::string("tolerance: ") + e.what());
+  }
+  return o;
+}
+
+// The asperity law of full and extended, as `solve --json` reports it.
+py::dict plastic_asperities(const py::object& c1, const py::object& c2, const py::object& H_mic) {
+  using namespace pybind11::literals;
+  py::dict asperities("law"_a = "cmy_plastic");
+  if (H_mic.is_none()) { asperities["c1_Pa"] = c1; asperities["c2"] = c2; }
+  else { asperities["c1_Pa"] = H_mic; asperities["c2"] = 0.0; }
+  return asperities;
+}
+
+void require_hardness(const py::object& c1, const py::object& c2, const py::object& H_mic) {
+  if (!exactly_one(!H_mic.is_none(), !c1.is_none(), !c2.is_none()))
+    throw py::value_error("give c1_Pa and c2 (Vickers microhardness, Eq. 6), or H_mic_Pa alone");
+}
+
 }  // namespace
 
 void register_contact_models(py::module_& m) {
   using namespace pybind11::literals;
-  const char* contact_doc =
+  const std::string contact_doc =
       "rho_m: effective radius of curvature (m); Eprime_Pa: effective modulus E' (Pa); "
       "sigma_m: effective RMS roughness (m); m: effective mean asperity slope; F_N: normal load (N). "
-      "Scalars or NumPy arrays (broadcast). threads=0: one per core.";
+      "Scalars or NumPy arrays (broadcast). threads: 0 (one per core) to 1024. "
+      "u={'sigma_m': 1e-7, ...}: standard uncertainties (SI) of scalar inputs, propagated like "
+      "`solve --u-NAME` with uncertainty='linear' | 'monte-carlo' (samples, seed): the result's "
+      "`uncertainty` is the CLI's object.";
+  const PropagationRequest no_u;
 
-  m.def("hertz", [](py::object rho, py::object E, py::object sigma, py::object slope, py::object F, int threads) {
-        return run(model("hertz"), {rho, E, sigma, slope, F}, {}, threads);
+  m.def("hertz", [](py::object rho, py::object E, py::object sigma, py::object slope, py::object F, py::object threads,
+                    py::object u, std::string method, int samples, std::uint64_t seed) {
+        const std::vector<py::object> contact{rho, E, sigma, slope, F};
+        CallOptions o;
+        py::object r = run(model("hertz"), contact, o, thread_count(threads));
+        add_propagation(r, uncertainty::Model::hertz, named(contact), propagation_request(u, method, samples, seed), o);
+        return r;
       }, "rho_m"_a, "Eprime_Pa"_a, "sigma_m"_a, "m"_a, "F_N"_a, py::kw_only(), "threads"_a = 0,
-      (std::string("Hertz's smooth contact, reported like `solve --model hertz`. ") + contact_doc).c_str());
+      "u"_a = py::none(), "uncertainty"_a = no_u.method, "samples"_a = no_u.samples, "seed"_a = no_u.seed,
+      ("Hertz's smooth contact, reported like `solve --model hertz`. " + contact_doc).c_str());
 
   m.def("compact", [](py::object rho, py::object E, py::object sigma, py::object slope, py::object F,
-                      const std::string& radius_correlation, int threads) {
+                      const std::string& radius_correlation, py::object threads, py::object u, std::string method,
+                      int samples, std::uint64_t seed) {
         CallOptions o;
         if (radius_correlation == "alt") o.compact.radius_correlation = RadiusCorrelation::alt;
         else if (radius_correlation != "eq18")
           throw py::value_error("radius_correlation: '" + radius_correlation + "' is not eq18 or alt");
-        py::object r = run(model("compact"), {rho, E, sigma, slope, F}, o, threads);
+        const std::vector<py::object> contact{rho, E, sigma, slope, F};
+        py::object r = run(model("compact"), contact, o, thread_count(threads));
         py::setattr(r, "coefficients_source", py::str("paper"));
+        add_propagation(r, uncertainty::Model::compact, named(contact), propagation_request(u, method, samples, seed), o);
         return r;
       }, "rho_m"_a, "Eprime_Pa"_a, "sigma_m"_a, "m"_a, "F_N"_a, py::kw_only(),
-      "radius_correlation"_a = "eq18", "threads"_a = 0,
-      (std::string("The compact model (Eqs. 12-24), paper coefficients; radius_correlation 'eq18' or 'alt'. ") + contact_doc).c_str());
+      "radius_correlation"_a = "eq18", "threads"_a = 0, "u"_a = py::none(), "uncertainty"_a = no_u.method,
+      "samples"_a = no_u.samples, "seed"_a = no_u.seed,
+      ("The compact model (Eqs. 12-24), paper coefficients; radius_correlation 'eq18' or 'alt'. " + contact_doc).c_str());
+
+  m.def("extended", [](py::object rho, py::object E, py::object sigma, py::object slope, py::object F,
+                       py::object c1, py::object c2, py::object H_mic, py::object threads, py::object u) {
+        require_hardness(c1, c2, H_mic);
+        if (!u.is_none())
+          throw py::value_error("u: the input-uncertainty propagation covers hertz, compact, full and gt, not the "
+                                "extended model (as `solve --model extended --u-NAME` refuses it)");
+        py::object r = run(model("extended"), {rho, E, sigma, slope, F, nan_if_none(c1), nan_if_none(c2), nan_if_none(H_mic)},
+                           {}, thread_count(threads));
+        py::setattr(r, "asperities", plastic_asperities(c1, c2, H_mic));
+        py::setattr(r, "coefficients_source", py::str("shipped"));
+        return r;
+      }, "rho_m"_a, "Eprime_Pa"_a, "sigma_m"_a, "m"_a, "F_N"_a, py::kw_only(), "c1_Pa"_a = py::none(),
+      "c2"_a = py::none(), "H_mic_Pa"_a = py::none(), "threads"_a = 0, "u"_a = py::none(),
+      ("The extended compact model (docs/extended-model.md), closed form fitted to the full plastic model, "
+       "shipped coefficients: c1_Pa and c2, or H_mic_Pa. Outside its fitted envelope (alpha, tau, c2) the "
+       "status is outside_validity. " + contact_doc).c_str());
 
   m.def("full", [](py::object rho, py::object E, py::object sigma, py::object slope, py::object F,
                    py::object c1, py::object c2, py::object H_mic, double tolerance, std::optional<int> nodes,
-                   int max_iterations, int threads) {
-        if (!exactly_one(!H_mic.is_none(), !c1.is_none(), !c2.is_none()))
-          throw py::value_error("give c1_Pa and c2 (Vickers microhardness, Eq. 6), or H_mic_Pa alone");
-        CallOptions o;
-        o.full = full_options(tolerance, nodes, max_iterations);
+                   int max_iterations, bool u_num, py::object threads, py::object u, std::string method, int samples,
+                   std::uint64_t seed) {
+        require_hardness(c1, c2, H_mic);
+        const CallOptions o = full_call_options(tolerance, nodes, max_iterations, u_num);
+        const std::vector<py::object> contact{rho, E, sigma, slope, F};
         py::object r = run(model("full"), {rho, E, sigma, slope, F, nan_if_none(c1), nan_if_none(c2), nan_if_none(H_mic)},
-                           o, threads);
-        py::dict asperities("law"_a = "cmy_plastic");
-        if (H_mic.is_none()) { asperities["c1_Pa"] = c1; asperities["c2"] = c2; }
-        else { asperities["c1_Pa"] = H_mic; asperities["c2"] = 0.0; }
-        py::setattr(r, "asperities", asperities);
+                           o, thread_count(threads));
+        py::setattr(r, "asperities", plastic_asperities(c1, c2, H_mic));
+        add_propagation(r, uncertainty::Model::full, named(contact, {{"c1_Pa", c1}, {"c2", c2}, {"H_mic_Pa", H_mic}}),
+                        propagation_request(u, method, samples, seed), o);
         return r;
       }, "rho_m"_a, "Eprime_Pa"_a, "sigma_m"_a, "m"_a, "F_N"_a, py::kw_only(), "c1_Pa"_a = py::none(),
       "c2"_a = py::none(), "H_mic_Pa"_a = py::none(), "tolerance"_a = 1e-3, "nodes"_a = py::none(),
-      "max_iterations"_a = FullModelOptions{}.max_iterations, "threads"_a = 0,
-      (std::string("The full numerical model with plastic asperities (Eqs. 3-11): c1_Pa and c2, or H_mic_Pa. ") + contact_doc).c_str());
+      "max_iterations"_a = FullModelOptions{}.max_iterations, "u_num"_a = true, "threads"_a = 0,
+      "u"_a = py::none(), "uncertainty"_a = no_u.method, "samples"_a = no_u.samples, "seed"_a = no_u.seed,
+      ("The full numerical model with plastic asperities (Eqs. 3-11): c1_Pa and c2, or H_mic_Pa. u_num=True: "
+       "the grid-convergence uncertainty of each usable solve (two more solves each). " + contact_doc).c_str());
 
   m.def("gt", [](py::object rho, py::object E, py::object sigma, py::object slope, py::object F, py::object mu,
                  py::object eta, py::object beta, double tolerance, std::optional<int> nodes, int max_iterations,
-                 int threads) {
+                 bool u_num, py::object threads, py::object u, std::string method, int samples, std::uint64_t seed) {
         if (!exactly_one(!mu.is_none(), !eta.is_none(), !beta.is_none()))
           throw py::value_error("give mu, or eta_per_m2 and beta_m (summit density and radius)");
-        CallOptions o;
-        o.full = full_options(tolerance, nodes, max_iterations);
+        const CallOptions o = full_call_options(tolerance, nodes, max_iterations, u_num);
+        const std::vector<py::object> contact{rho, E, sigma, slope, F};
         py::object r = run(model("gt"), {rho, E, sigma, slope, F, nan_if_none(mu), nan_if_none(eta), nan_if_none(beta)},
-                           o, threads);
+                           o, thread_count(threads));
         py::dict asperities("law"_a = "greenwood_williamson");
         if (!mu.is_none()) {
           asperities["mu"] = mu;
@@ -450,11 +624,15 @@ void register_contact_models(py::module_& m) {
           asperities["beta_m"] = beta;
         }
         py::setattr(r, "asperities", asperities);
+        add_propagation(r, uncertainty::Model::gt, named(contact, {{"mu", mu}, {"eta_per_m2", eta}, {"beta_m", beta}}),
+                        propagation_request(u, method, samples, seed), o);
         return r;
       }, "rho_m"_a, "Eprime_Pa"_a, "sigma_m"_a, "m"_a, "F_N"_a, py::kw_only(), "mu"_a = py::none(),
       "eta_per_m2"_a = py::none(), "beta_m"_a = py::none(), "tolerance"_a = 1e-3, "nodes"_a = py::none(),
-      "max_iterations"_a = FullModelOptions{}.max_iterations, "threads"_a = 0,
-      (std::string("The full numerical model with elastic asperities (Greenwood-Tripp): mu, or eta_per_m2 and beta_m. ") + contact_doc).c_str());
+      "max_iterations"_a = FullModelOptions{}.max_iterations, "u_num"_a = true, "threads"_a = 0,
+      "u"_a = py::none(), "uncertainty"_a = no_u.method, "samples"_a = no_u.samples, "seed"_a = no_u.seed,
+      ("The full numerical model with elastic asperities (Greenwood-Tripp): mu, or eta_per_m2 and beta_m. u_num as "
+       "for full. " + contact_doc).c_str());
 
   m.def("lambert_fletcher_slope", &lambert_fletcher_slope, "sigma_m"_a,
         "Lambert & Fletcher's slope m = 0.076 (sigma / 1 um)^0.52 (the CLI's default --m).");

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "bindings.hpp"
+#include "datasets_summary.hpp"
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/store.hpp"
 #include "roughsphere/fitting/fit.hpp"
@@ -24,18 +26,25 @@ py::object optional_value(const std::optional<double>& v) { return v ? py::objec
 
 py::array_t<double> array_of(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
 
-// A data set with the names of datasets::DataSet (SI units); an unmeasured quantity is None.
-py::dict set_to_dict(const datasets::DataSet& s) {
-  auto measured = [](const std::vector<double>& v) { return v.empty() ? py::object(py::none()) : py::object(array_of(v)); };
-  return py::dict("name"_a = s.name, "title"_a = s.title, "source"_a = s.source, "synthetic"_a = s.synthetic,
-                  "materials"_a = s.materials, "E1_Pa"_a = s.E1_Pa, "nu1"_a = s.nu1, "E2_Pa"_a = s.E2_Pa,
-                  "nu2"_a = s.nu2, "rho_m"_a = s.rho_m, "sigma_m"_a = s.sigma_m, "m"_a = s.slope,
-                  "c1_Pa"_a = optional_value(s.c1_Pa), "c2"_a = optional_value(s.c2),
-                  "H_mic_Pa"_a = optional_value(s.H_mic_Pa), "mu"_a = optional_value(s.mu),
-                  "digitized"_a = s.digitized, "notes"_a = s.notes, "load_N"_a = array_of(s.load_N),
-                  "contact_radius_m"_a = measured(s.contact_radius_m), "compliance_m"_a = measured(s.compliance_m),
-                  "contact_radius_uncertainty_m"_a = measured(s.contact_radius_uncertainty_m),
-                  "compliance_uncertainty_m"_a = measured(s.compliance_uncertainty_m));
+// A data set as `datasets show --json` prints it (cli/datasets_summary.cpp: the same writer), SI
+// units, with "points" as one NumPy array per column (load_N, a_H_m, alpha, tau, and the measured
+// quantities and uncertainties the set has) instead of a list of objects.
+py::dict set_to_dict(const datasets::DataSet& s, const std::string& path) {
+  nlohmann::json j = cli::set_details_json(s, path);
+  const nlohmann::json points = std::move(j["points"]);
+  j.erase("points");
+  py::dict out = py::module_::import("json").attr("loads")(j.dump());
+  std::map<std::string, std::vector<double>> columns;
+  std::vector<std::string> order;  // the keys in the writer's order
+  for (const nlohmann::json& p : points)
+    for (const auto& [key, value] : p.items()) {
+      if (!columns.count(key)) order.push_back(key);
+      columns[key].push_back(value.get<double>());
+    }
+  py::dict arrays;
+  for (const std::string& key : order) arrays[key.c_str()] = array_of(columns[key]);
+  out["points"] = arrays;
+  return out;
 }
 
 py::list read_datasets(const std::string& path) {
@@ -46,7 +55,11 @@ py::list read_datasets(const std::string& path) {
     throw py::value_error(e.what());
   }
   py::list sets;
-  for (const datasets::DataSet& s : file.sets) sets.append(set_to_dict(s));
+  try {
+    for (const datasets::DataSet& s : file.sets) sets.append(set_to_dict(s, path));
+  } catch (const InvalidInput& e) {  // a set the model refuses (its alpha and tau are computed)
+    throw py::value_error(path + ": " + e.what());
+  }
   return sets;
 }
 
@@ -151,8 +164,10 @@ py::list fit(const py::object& alpha, const py::object& tau, const py::object& P
 
 void register_datasets(py::module_& m) {
   m.def("read_datasets", &read_datasets, "path"_a,
-        "The data sets of a roughsphere data-set file (HDF5): a list of dicts with the metadata and "
-        "the points (NumPy arrays), SI units; an unmeasured quantity is None. ValueError names a bad file.");
+        "The data sets of a roughsphere data-set file (HDF5): a list of dicts with the keys of "
+        "`roughsphere datasets show --json` (metadata, provenance `import`, `input_uncertainty`), SI units, "
+        "and `points` a dict of NumPy arrays (load_N, a_H_m, alpha, tau and the measured columns). "
+        "ValueError names a bad file.");
 }
 
 void register_fit(py::module_& m) {
