@@ -21,11 +21,11 @@ models = {
     "Hertz (smooth)": rs.hertz(**contact),
     "compact, Eq. 18": rs.compact(**contact),
     "compact, alternative a_L'": rs.compact(**contact, radius_correlation="alt"),
-    "full model, plastic (c1 6.27 GPa, c2 -0.23)": rs.full(**contact, c1_Pa=6.27e9, c2=-0.23),
-    "Greenwood-Tripp (mu 5)": rs.gt(**contact, mu=5.0),
+    "extended (c1 6.27 GPa, c2 -0.23)": rs.extended(**contact, c1_Pa=6.27e9, c2=-0.23),
+    # u_num=False: no grid-convergence uncertainty (it costs two more solves per load)
+    "full model, plastic (c1 6.27 GPa, c2 -0.23)": rs.full(**contact, c1_Pa=6.27e9, c2=-0.23, u_num=False),
+    "Greenwood-Tripp (mu 5)": rs.gt(**contact, mu=5.0, u_num=False),
 }
-if hasattr(rs, "extended"):  # the extended closed-form model, where the module has it
-    models["extended"] = rs.extended(**contact)
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--out", default="compare_models.png", help="PNG file to write")

@@ -145,9 +145,16 @@ Evaluate compact(const CallOptions& o) {
 }
 
 // Inputs after the contact of full and extended: c1_Pa, c2, H_mic_Pa (NaN when not given: c1
-// and c2 then).
+// and c2 then). Each is checked against the ranges table as `solve --c1/--c2/--Hmic` checks it
+// (cli/full_model_options.cpp), before the model sees it: the extended model takes any c1 > 0.
 MicrohardnessParameters hardness_of(const double* in) {
-  return std::isnan(in[7]) ? MicrohardnessParameters{in[5], in[6]} : MicrohardnessParameters::constant(in[7]);
+  if (!std::isnan(in[7])) {
+    ranges::require(ranges::H_mic_Pa, in[7]);
+    return MicrohardnessParameters::constant(in[7]);
+  }
+  ranges::require(ranges::c1_Pa, in[5]);
+  ranges::require(ranges::c2, in[6]);
+  return MicrohardnessParameters{in[5], in[6]};
 }
 
 // The u_num fields after the full model's: the grid convergence of a usable solve, as

@@ -1,4 +1,5 @@
 """read_datasets gives the sets the CLI lists; fit recovers known coefficients with their errors."""
+import hashlib
 import json
 import os
 
@@ -8,17 +9,53 @@ import pytest
 import roughsphere as rs
 
 
-def test_read_datasets_gives_the_sets_the_cli_lists(cli, source_dir):
+def same_as_show(cli, path, got):
+    """A set of read_datasets against `datasets show --json` of the same set: every key, the
+    points as arrays (numbers through shortest round-trip text on both sides: exact)."""
+    want = json.loads(cli("datasets", "show", "--json", "--set", got["name"], path).stdout)
+    points = want.pop("points")
+    assert {k: v for k, v in got.items() if k != "points"} == want
+    assert sorted(got["points"]) == sorted({k for p in points for k in p})
+    for key, column in got["points"].items():
+        assert isinstance(column, np.ndarray)
+        assert column.tolist() == [p[key] for p in points], key
+
+
+def test_read_datasets_gives_the_sets_the_cli_shows(cli, source_dir):
     path = os.path.join(source_dir, "datasets", "data", "synthetic-full.h5")
     sets = rs.read_datasets(path)
     listing = json.loads(cli("datasets", "list", "--json", path).stdout)["files"][0]["sets"]
     assert [s["name"] for s in sets] == [s["name"] for s in listing]
-    for got, want in zip(sets, listing):
-        assert len(got["load_N"]) == want["point_count"]
-        assert got["load_N"].min() == want["load_N"]["min"] and got["load_N"].max() == want["load_N"]["max"]
-        assert got["synthetic"] is True and got["source"] == want["source"]
-        assert ("contact_radius" in want["quantities"]) == (got["contact_radius_m"] is not None)
-        assert got["rho_m"] > 0 and got["E1_Pa"] > 0 and isinstance(got["load_N"], np.ndarray)
+    for got in sets:
+        same_as_show(cli, path, got)
+        assert got["synthetic"] is True and got["E1_Pa"] > 0 and got["Eprime_given"] is False
+
+
+def test_read_datasets_keeps_eprime_provenance_and_input_uncertainty(cli, source_dir, tmp_path):
+    # The shipped example import with E' given instead of E1, nu1, E2, nu2 and an [uncertainty]
+    # table: nothing of it may read back as 0 or be dropped.
+    examples = os.path.join(source_dir, "datasets", "examples")
+    meta = open(os.path.join(examples, "example-table.toml")).read()
+    for key in ("E1", "nu1", "E2", "nu2"):
+        meta = "\n".join(line for line in meta.splitlines() if not line.startswith(key + " "))
+    meta += '\nEprime = "113.7 GPa"\n[uncertainty]\nsigma = "10 %"\nc1 = "0.5 GPa"\nload = 0\n'
+    (tmp_path / "meta.toml").write_text(meta)
+    out = tmp_path / "sets.h5"
+    p = cli("datasets", "import", "--csv", os.path.join(examples, "example-table.csv"), "--meta",
+            str(tmp_path / "meta.toml"), "--out", str(out), expect_ok=False)
+    assert p.returncode == 0, p.stderr
+    (got,) = rs.read_datasets(str(out))
+    same_as_show(cli, str(out), got)
+    assert got["Eprime_given"] is True and got["Eprime_Pa"] == 113.7e9
+    assert got["E1_Pa"] is None and got["nu2"] is None  # not given: None, never 0
+    assert got["input_uncertainty"] == {"sigma": {"value": 0.1, "relative": True},
+                                        "c1": {"value": 0.5e9, "relative": False},
+                                        "load": {"value": 0.0, "relative": False}}
+    # provenance of the import: the CSV's name, size and SHA-256 (as `sha256sum` prints it)
+    csv = os.path.join(examples, "example-table.csv")
+    assert got["import"]["source_file"] == "example-table.csv"
+    assert got["import"]["source_file_bytes"] == os.path.getsize(csv)
+    assert got["import"]["source_file_sha256"] == hashlib.sha256(open(csv, "rb").read()).hexdigest()
 
 
 def test_read_datasets_names_a_bad_file(tmp_path):

@@ -63,3 +63,58 @@ def test_text_is_not_a_number():
         rs.compact(25e-3, 112e9, 1e-6, 0.1, "100N")  # no unit strings: SI floats
     with pytest.raises(ValueError, match="radius_correlation"):
         rs.compact(25e-3, 112e9, 1e-6, 0.1, 10.0, radius_correlation="eq99")
+
+
+@pytest.mark.parametrize("threads", [-5, 1025, 10**30])
+def test_threads_out_of_range_name_the_value_and_range(threads):
+    # The bounds of the CLI's --threads (sweep, scene run): 0 (one per core) to 1024.
+    with pytest.raises(ValueError, match=rf"^threads: threads = {threads} is outside \[0, 1024\]"):
+        rs.compact(25e-3, 112e9, 1e-6, 0.1, [1.0, 2.0], threads=threads)
+    with pytest.raises(ValueError, match=r"^threads: 2.5 is not an integer"):
+        rs.hertz(25e-3, 112e9, 1e-6, 0.1, 1.0, threads=2.5)
+
+
+def test_threads_zero_and_numpy_integers_are_accepted():
+    loads = np.logspace(0, 2, 5)
+    one = rs.compact(25e-3, 112e9, 1e-6, 0.1, loads, threads=np.int64(1))
+    every_core = rs.compact(25e-3, 112e9, 1e-6, 0.1, loads, threads=0)
+    assert one.a_L_m.tolist() == every_core.a_L_m.tolist()
+
+
+def test_extended_model_parameters(cli):
+    expected = cli_message(cli, "--c1", "--model", "extended", "--c1", "1e3Pa", "--c2", "-0.2",
+                           *cli_args(25e-3, 112e9, 1e-6, 0.1, 10.0))
+    with pytest.raises(ValueError) as e:
+        rs.extended(25e-3, 112e9, 1e-6, 0.1, 10.0, c1_Pa=1e3, c2=-0.2)
+    assert str(e.value) == f"c1_Pa: {expected}"
+    with pytest.raises(ValueError) as e:
+        rs.extended(25e-3, 112e9, 1e-6, 0.1, [10.0, 10.0], c1_Pa=[6e9, 1e3], c2=-0.2)
+    assert str(e.value) == f"c1_Pa: {expected} (element 1)"
+    with pytest.raises(ValueError, match="c1_Pa and c2"):
+        rs.extended(25e-3, 112e9, 1e-6, 0.1, 10.0)
+
+
+def test_a_call_wide_option_has_no_element_index(cli):
+    expected = cli_message(cli, "--tolerance", "--model", "full", "--c1", "6e9Pa", "--c2", "-0.2",
+                           "--tolerance", "0.5", *cli_args(25e-3, 112e9, 1e-6, 0.1, 10.0))
+    with pytest.raises(ValueError) as e:
+        rs.full(25e-3, 112e9, 1e-6, 0.1, [10.0, 20.0], c1_Pa=6e9, c2=-0.2, tolerance=0.5)
+    assert str(e.value) == f"tolerance: {expected}"
+
+
+def test_uncertainty_arguments_are_checked():
+    case = (25e-3, 112e9, 1e-6, 0.1, 10.0)
+    with pytest.raises(ValueError, match=r"^u: 'sigma' is not an input name"):
+        rs.compact(*case, u={"sigma": 1e-7})  # the Python names: sigma_m
+    with pytest.raises(ValueError, match=r"^u: c1_Pa is not an input of this call"):
+        rs.compact(*case, u={"c1_Pa": 1e8})
+    with pytest.raises(ValueError, match=r"^u\['sigma_m'\]: .*negative|^u\['sigma_m'\]: .*-1e-07"):
+        rs.compact(*case, u={"sigma_m": -1e-7})
+    with pytest.raises(ValueError, match=r"^F_N: the input-uncertainty propagation \(u=\) takes scalar inputs"):
+        rs.compact(25e-3, 112e9, 1e-6, 0.1, [10.0, 20.0], u={"sigma_m": 1e-7})
+    with pytest.raises(ValueError, match=r"^samples: 10 is out of range: 100..10000000"):
+        rs.compact(*case, u={"sigma_m": 1e-7}, uncertainty="monte-carlo", samples=10)
+    with pytest.raises(ValueError, match=r"^uncertainty: 'exact' is not linear or monte-carlo"):
+        rs.compact(*case, u={"sigma_m": 1e-7}, uncertainty="exact")
+    with pytest.raises(ValueError, match=r"^u: the input-uncertainty propagation covers"):
+        rs.extended(*case, c1_Pa=6e9, c2=-0.2, u={"sigma_m": 1e-7})
