@@ -243,8 +243,12 @@ int DatasetsCommand::run_export() const {
   const Found found = find_set(files);
   const DataSet* s = found.set;
   const std::string& export_file_ = found.file;
-  const std::string comment = "set '" + s->name + "' exported from " + export_file_ +
-                              " by roughsphere " + build_info::version() + " (values in SI)";
+  // The file as the user named it; a shipped one by its name alone, not by the absolute path of
+  // this installation's (or build tree's) data folder, which means nothing on another machine.
+  const std::string from =
+      files_.empty() ? fs::path(export_file_).filename().string() + " (shipped data)" : export_file_;
+  const std::string comment = "set '" + s->name + "' exported from " + from + " by roughsphere " +
+                              build_info::version() + " (values in SI)";
   const std::string csv = datasets::to_points_csv(*s, comment);
   const bool csv_to_stdout = export_csv_ == "-", meta_to_stdout = export_meta_ == "-";
   if (csv_to_stdout && meta_to_stdout)

@@ -3,7 +3,8 @@
 # Each library folder declares its component in one line:
 #   roughsphere_install_component(<name> TARGETS <targets...>
 #                                 [COMPONENTS <components it needs>]
-#                                 [PACKAGES "<find_dependency arguments>"...])
+#                                 [PACKAGES "<find_dependency arguments>"...]
+#                                 [CODE "<CMake code run after them>"])
 # which installs the targets and their headers, exports them as roughsphere::<name> (the target
 # name without its roughsphere_ prefix) in roughsphere-<name>-targets.cmake, and writes
 # roughsphere-<name>-component.cmake: the other components it needs, find_dependency() of its own
@@ -27,7 +28,7 @@ install(TARGETS roughsphere_warnings EXPORT roughsphere-common-targets)
 install(EXPORT roughsphere-common-targets NAMESPACE roughsphere:: DESTINATION ${ROUGHSPHERE_CMAKE_INSTALL_DIR})
 
 function(roughsphere_install_component name)
-  cmake_parse_arguments(C "" "" "TARGETS;COMPONENTS;PACKAGES" ${ARGN})
+  cmake_parse_arguments(C "" "CODE" "TARGETS;COMPONENTS;PACKAGES" ${ARGN})
   foreach(target IN LISTS C_TARGETS)
     # Include folders of the source tree: used as they are in the build tree, installed (their
     # content) into include/ and replaced there by it. Nothing of the build tree is exported.
@@ -61,6 +62,7 @@ function(roughsphere_install_component name)
   foreach(package IN LISTS C_PACKAGES)
     string(APPEND text "find_dependency(${package})\n")
   endforeach()
+  string(APPEND text "${C_CODE}")
   string(APPEND text "include(\"\${CMAKE_CURRENT_LIST_DIR}/roughsphere-${name}-targets.cmake\")\n")
   file(WRITE "${ROUGHSPHERE_PACKAGE_BUILD_DIR}/roughsphere-${name}-component.cmake" "${text}")
   install(FILES "${ROUGHSPHERE_PACKAGE_BUILD_DIR}/roughsphere-${name}-component.cmake"

@@ -47,12 +47,23 @@ target_include_directories(roughsphere_datasets
 target_link_libraries(roughsphere_datasets
   PUBLIC roughsphere::units toml11::toml11  # toml_text.hpp returns a toml::value
          roughsphere::parameter_ranges  # the ranges the model also checks, nothing of the model
-  PRIVATE roughsphere_hdf5 roughsphere_warnings)
+  PRIVATE $<BUILD_INTERFACE:roughsphere_hdf5> roughsphere_warnings)
+# roughsphere_hdf5 names this machine's HDF5 libraries by path (FindHDF5 at configure time), so it
+# is used in the build tree only. The installed package links roughsphere::hdf5 instead, which
+# its datasets component defines from the consumer's own find_package(HDF5): no absolute path of
+# the build machine is exported, and a moved or copied installation links the HDF5 it finds.
+target_link_libraries(roughsphere_datasets INTERFACE $<INSTALL_INTERFACE:roughsphere::hdf5>)
 # nettle (Debian nettle-dev): SHA-256 of imported source files, for their provenance. Linked by
 # its plain name (header and library on the default paths), so an exported package needs no
 # imported target for it.
 find_library(ROUGHSPHERE_NETTLE_LIBRARY nettle REQUIRED)
 target_link_libraries(roughsphere_datasets PRIVATE nettle)
 target_compile_features(roughsphere_datasets PUBLIC cxx_std_17)
-# roughsphere_hdf5 names the system's HDF5 libraries by path (FindHDF5 at configure time).
-roughsphere_install_component(datasets TARGETS roughsphere_datasets roughsphere_hdf5 COMPONENTS units parameter_ranges PACKAGES toml11)
+roughsphere_install_component(datasets TARGETS roughsphere_datasets COMPONENTS units parameter_ranges
+  PACKAGES toml11 "HDF5 COMPONENTS CXX"  # CXX alone: the C component needs a consumer with C enabled
+  CODE [[
+if(NOT TARGET roughsphere::hdf5)  # the HDF5 libraries (C++ and C) just found, for the static library
+  add_library(roughsphere::hdf5 INTERFACE IMPORTED)
+  set_target_properties(roughsphere::hdf5 PROPERTIES INTERFACE_LINK_LIBRARIES "${HDF5_LIBRARIES}")
+endif()
+]])

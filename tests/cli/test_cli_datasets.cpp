@@ -261,3 +261,13 @@ TEST_CASE("datasets list with no files reads the data folder", "[cli][datasets]"
   CHECK(none.exit_code == 2);
   CHECK_THAT(none.err, Contains("data folder does not exist"));
 }
+
+TEST_CASE("an export from the shipped data names the file, not this machine's data folder", "[cli][datasets]") {
+  // The CSV's comment once held the data folder's absolute path (the build tree's or the
+  // installation's), which means nothing where the exported file is read.
+  const CliResult out = run_roughsphere("datasets export --set sc-r12.7mm-s1.5um --csv -");
+  REQUIRE(out.exit_code == 0);
+  const std::string first_line = out.out.substr(0, out.out.find('\n'));
+  CHECK(first_line.rfind("# set 'sc-r12.7mm-s1.5um' exported from synthetic-full.h5 (shipped data) by roughsphere ", 0) == 0);
+  CHECK(out.out.find(roughsphere::test::source_dir()) == std::string::npos);
+}

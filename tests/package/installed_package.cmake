@@ -55,6 +55,19 @@ else()
   run(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
       ERROR_MESSAGE "cmake --install failed")
   file(RENAME "${WORK_DIR}/prefix" "${prefix}")
+  # Relocatable: the exported package names no absolute path of the build machine (it once
+  # exported HDF5's libraries and include folder by path), only paths under ${_IMPORT_PREFIX}
+  # computed from where the files are; HDF5 is found again by the consumer (find_dependency).
+  file(GLOB_RECURSE package_files "${prefix}/*/cmake/roughsphere/*.cmake")
+  if(NOT package_files)
+    message(FATAL_ERROR "no roughsphere package files installed under ${prefix}")
+  endif()
+  foreach(f IN LISTS package_files)
+    file(STRINGS "${f}" absolute REGEX "[\";]/[A-Za-z]")
+    if(absolute)
+      message(FATAL_ERROR "${f} names an absolute path of the build machine:\n${absolute}")
+    endif()
+  endforeach()
   set(cli "${prefix}/bin/roughsphere")
   set(share "${prefix}/share/roughsphere")
   foreach(f full-model-sweep.h5 gates.toml synthetic-full.h5 envelope.json materials.toml)
