@@ -6,7 +6,7 @@ Not a test: run it by hand on a quiet machine and compare with
     PYTHONPATH=build/python /usr/bin/python3 bench/bench_python.py
 It prints medians over repetitions, wall and CPU time (on a loaded machine the CPU time is the
 fairer figure; Google Benchmark prints both too): one scalar compact() call, and one array call
-of 10^6 compact contacts on 1 thread and on every core (per contact), and the same contacts
+of 10^6 compact contacts on 1 and 2 threads (per contact), and the same contacts
 through hertz() for the cost of the array machinery around the cheapest model. An array call
 writes 12 result arrays of 10^6 doubles (96 MB, first-touch page faults included).
 """
@@ -36,9 +36,9 @@ def main():
     wall, cpu = median_seconds(lambda: rs.compact(*CASE), repeat=7, number=20000)
     print(f"scalar compact() call                  {wall * 1e6:8.2f} us wall, {cpu * 1e6:8.2f} us CPU per call")
     loads = np.linspace(1.0, 100.0, 1_000_000)
-    for threads in (1, 0):
+    for threads in (1, 2):
         wall, cpu = median_seconds(lambda: rs.compact(25e-3, 112e9, 1e-6, 0.1, loads, threads=threads), repeat=5)
-        name = "1 thread" if threads == 1 else "every core"
+        name = f"{threads} thread" + ("s" if threads > 1 else "")
         print(f"compact(), 10^6 contacts, {name:10s}   {wall * 1e9 / loads.size:8.1f} ns wall, "
               f"{cpu * 1e9 / loads.size:8.1f} ns CPU per contact")
     wall, cpu = median_seconds(lambda: rs.hertz(25e-3, 112e9, 1e-6, 0.1, loads, threads=1), repeat=5)

@@ -472,9 +472,14 @@ py::object nan_if_none(const py::object& v) { return v.is_none() ? py::object(py
 // Any Python integer is checked (also one too large for a C int), in the ranges table's wording.
 int thread_count(const py::object& threads) {
   static constexpr ranges::Range range{"threads", "", 0.0, 1024.0, false, false, "worker threads; 0 takes one per core"};
+  if (PyLong_CheckExact(threads.ptr())) {  // the common case, without a Python call
+    int overflow = 0;
+    const long v = PyLong_AsLongAndOverflow(threads.ptr(), &overflow);
+    if (!overflow && v >= 0 && v <= 1024) return static_cast<int>(v);
+  }
   py::int_ n;
   try {
-    n = py::module_::import("operator").attr("index")(threads);
+    n = py::module_::import("operator").attr("index")(threads);  // also NumPy's integers
   } catch (const py::error_already_set&) {
     throw py::value_error("threads: " + std::string(py::repr(threads)) + " is not an integer");
   }
