@@ -78,3 +78,26 @@ def test_outside_validity_keeps_the_numbers_and_says_so():
     assert list(r.status) == ["outside_validity", "converged"]
     assert r.P0_ratio[0] < 0.01 and np.isfinite(r.a_L_ratio).all()
     assert "below 0.01" in r.message[0] and r.message[1] == ""
+
+
+def test_u_num_of_an_array_call_is_each_elements():
+    # Arrays: one array per output, element i the scalar call's u_num for element i (the same
+    # library calls); an unusable element's u_num is NaN (not_converged there).
+    loads = np.array([1.0, 100.0])
+    r = rs.full(25e-3, 112e9, 1e-6, 0.1, loads, c1_Pa=6.27e9, c2=-0.23)
+    assert sorted(r.u_num) == sorted(["P0_Pa", "P0_ratio", "a_L_m", "a_L_ratio", "kappa_m", "kappa_ratio"])
+    for i, F in enumerate(loads):
+        one = rs.full(25e-3, 112e9, 1e-6, 0.1, F, c1_Pa=6.27e9, c2=-0.23).u_num
+        for key, column in r.u_num.items():
+            assert column.shape == (2,) and column[i] == one[key]
+    assert rs.full(25e-3, 112e9, 1e-6, 0.1, loads, c1_Pa=6.27e9, c2=-0.23, u_num=False).u_num is None
+
+
+def test_extended_outside_its_envelope_is_marked_per_element():
+    # The extended model was fitted on 1e-3 <= alpha <= 100 (docs/extended-model.md): the lightest
+    # load here has alpha above 100 (alpha grows as F^(-2/3)), so its status is outside_validity
+    # while the numbers are still computed; the heavier ones are converged.
+    r = rs.extended(25e-3, 112e9, 1e-6, 0.1, np.array([1e-3, 100.0]), c1_Pa=6.27e9, c2=-0.23)
+    assert r.alpha[0] > 100 and r.status[0] == "outside_validity" and math.isfinite(r.a_L_ratio[0])
+    assert "alpha" in r.message[0]
+    assert r.status[1] == "converged" and r.message[1] == ""

@@ -118,3 +118,19 @@ def test_uncertainty_arguments_are_checked():
         rs.compact(*case, u={"sigma_m": 1e-7}, uncertainty="exact")
     with pytest.raises(ValueError, match=r"^u: the input-uncertainty propagation covers"):
         rs.extended(*case, c1_Pa=6e9, c2=-0.2, u={"sigma_m": 1e-7})
+
+
+@pytest.mark.parametrize(
+    "options,kwargs,option,name",
+    [
+        (["--mu", "1e9"], dict(mu=1e9), "--mu", "mu"),
+        (["--eta", "-1 1/m^2", "--beta", "2e-5m"], dict(eta_per_m2=-1.0, beta_m=2e-5), "--eta", "eta_per_m2"),
+        (["--eta", "1e10 1/m^2", "--beta", "-1m"], dict(eta_per_m2=1e10, beta_m=-1.0), "--beta", "beta_m"),
+    ],
+)
+def test_greenwood_tripp_parameters(cli, options, kwargs, option, name):
+    case = (25e-3, 112e9, 1e-6, 0.1, 10.0)
+    expected = cli_message(cli, option, "--model", "gt", *options, *cli_args(*case))
+    with pytest.raises(ValueError) as e:
+        rs.gt(*case, **kwargs)
+    assert str(e.value) == f"{name}: {expected}"
