@@ -114,9 +114,15 @@ endif()
 add_subdirectory(fuzz)
 
 # CLI options that no other test would notice being ignored (issue 18), and the README's example.
-roughsphere_add_test(test_cli_options SOURCES cli/test_cli_options.cpp cli/run_cli.cpp
+roughsphere_add_test(test_cli_options SOURCES cli/test_cli_options.cpp cli/test_cli_option_effects.cpp cli/run_cli.cpp
   LIBS nlohmann_json::nlohmann_json roughsphere::datasets)
 add_dependencies(test_cli_options roughsphere)
+# Every option of every subcommand is named by some test (scripts/option_audit.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME option_audit
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/option_audit.py $<TARGET_FILE:roughsphere> ${PROJECT_SOURCE_DIR})
+endif()
 
 # --- the installed package and the consumer project (issue 17) ---
 # Not in sanitizer builds: the installed package is the plain build's (a consumer would need the
