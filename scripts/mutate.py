@@ -9,6 +9,9 @@ results block) and exits 1 when any mutation survived.
 
   scripts/mutate.sh                       every mutation, the whole suite (about 1-3 min each)
   scripts/mutate.sh --only eq20-c2,unit-mm
+  scripts/mutate.sh --binaries A,B --first   per fault, build and run A, then B, ... only until one
+                                          test fails (Catch2 --abort): "caught by" names the first
+                                          catcher; the full list of 29 in minutes, not hours
   scripts/mutate.sh --quick               CI's subset (tests/MUTATIONS.md, "## CI subset"): each
                                           mutation against one test binary and Catch2 filter
 """
@@ -74,14 +77,19 @@ def failed_tests(build_dir, timeout=900):
     return failed, count
 
 
-def failed_in_binaries(build_dir, binaries):
-    """Runs whole test binaries (Catch2's JUnit reporter); returns 'binary: test case' per failure."""
+def failed_in_binaries(build_dir, binaries, first=False):
+    """Runs whole test binaries (Catch2's JUnit reporter); returns 'binary: test case' per failure.
+    first: build each binary just before it runs, abort it at its first failure and stop there."""
     failed = []
     for binary in binaries:
         exe = os.path.join(build_dir, "bin", binary)
         report = os.path.join(build_dir, f"mutate-{binary}.xml")
+        if first:
+            ok, _ = build(build_dir, [binary])
+            if not ok:
+                return [f"{binary}: (does not compile)"]
         try:
-            r = run([exe, "--reporter", "junit", "--out", report], timeout=900)
+            r = run([exe, "--reporter", "junit", "--out", report] + (["--abort"] if first else []), timeout=900)
         except subprocess.TimeoutExpired:
             failed.append(f"{binary}: (timed out)")
             continue
@@ -93,6 +101,8 @@ def failed_in_binaries(build_dir, binaries):
         except (ET.ParseError, OSError):
             names = []
         failed += [f"{binary}: {n}" for n in names] or [f"{binary}: (exit {r.returncode})"]
+        if first:
+            break
     return failed
 
 
@@ -150,6 +160,8 @@ def main():
     p.add_argument("--quick", action="store_true", help="CI's subset (rows marked ci in tests/MUTATIONS.md)")
     p.add_argument("--binaries", default="",
                    help="comma-separated test binaries: build and run only these, not the whole ctest suite")
+    p.add_argument("--first", action="store_true",
+                   help="with --binaries: stop each fault at the first failing test (its first catcher)")
     p.add_argument("--out", default="", help="write the result table to this file")
     a = p.parse_args()
 
@@ -198,6 +210,8 @@ def main():
         try:
             if a.quick:
                 caught = quick_caught(a.build, *quick[m["id"]])
+            elif a.first and binaries:
+                caught = failed_in_binaries(a.build, binaries, first=True)
             else:
                 ok, log = build(a.build, targets)
                 if not ok:
