@@ -91,11 +91,12 @@ void BM_Scene(benchmark::State& state) {
     answers = run_scene(scene, envelope(), o);
     benchmark::DoNotOptimize(answers.data());
   }
-  int served[3] = {0, 0, 0};
+  int served[4] = {0, 0, 0, 0};  // by Model: hertz, compact, extended, full
   for (const auto& a : answers) ++served[static_cast<int>(a.selection.model)];
-  state.counters["hertz"] = served[0];
-  state.counters["compact"] = served[1];
-  state.counters["full"] = served[2];
+  state.counters["hertz"] = served[static_cast<int>(Model::hertz)];
+  state.counters["compact"] = served[static_cast<int>(Model::compact)];
+  state.counters["extended"] = served[static_cast<int>(Model::extended)];
+  state.counters["full"] = served[static_cast<int>(Model::full)];
   if (!full_everywhere) return;
   // The largest error of the automatic answers against these, outside the timing.
   const std::vector<CaseAnswer> automatic = run_scene(scene, envelope(), {});

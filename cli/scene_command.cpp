@@ -41,14 +41,14 @@ SceneCommand::SceneCommand(CLI::App& app) {
   add_lock_timeout_option(*run_);
   run_->add_option("file", scene_file_, "scene file (TOML)")->required();
   run_->add_option("--out", out_, "write the answers to FILE.json or FILE.csv (refused if it exists, unless --force); default: JSON on stdout");
-  run_->add_option("--model", model_, "use this model everywhere instead of choosing: hertz | compact | full")
-      ->check(CLI::IsMember({"hertz", "compact", "full"}));
+  run_->add_option("--model", model_, "use this model everywhere instead of choosing: hertz | compact | extended | full")
+      ->check(CLI::IsMember({"hertz", "compact", "extended", "full"}));
   run_->add_option("--materials", materials_, "materials table (TOML)")->capture_default_str();
   run_->add_option("--envelope", envelope_file_, "envelope data (from 'roughsphere scene envelope')")->capture_default_str();
   run_->add_option("--threads", threads_, "worker threads (0: every core)")->capture_default_str();
   run_->add_flag("--force", force_, "overwrite an existing --out file");
 
-  envelope_ = command_->add_subcommand("envelope", "measure Hertz and the compact model against a full-model sweep (the data model selection uses)");
+  envelope_ = command_->add_subcommand("envelope", "measure Hertz, the compact and the extended model against a full-model sweep (the data model selection uses)");
   envelope_->add_option("--sweep", sweep_file_, "full-model sweep (HDF5, from 'roughsphere sweep')")->capture_default_str();
   envelope_->add_option("--out", envelope_out_, "JSON file to write (refused if it exists, unless --force)")->required();
   envelope_->add_flag("--force", envelope_force_, "overwrite an existing --out file");
@@ -84,7 +84,7 @@ int SceneCommand::run_scene_file() const {
   scenes::RunOptions options;
   options.threads = threads_;
   if (model_)
-    options.forced = *model_ == "hertz" ? scenes::Model::hertz : *model_ == "compact" ? scenes::Model::compact : scenes::Model::full;
+    options.forced = scenes::model_from_name(*model_);
   if (options.forced) scenes::check_forced_model(scene, *options.forced);
   if (to_csv)
     for (std::size_t i = 0; i < scene.contacts.size(); ++i)
@@ -137,13 +137,15 @@ int SceneCommand::write_envelope() const {
   } catch (const datasets::DataError& e) {
     throw OptionError("--out", e.what());
   }
-  std::size_t hertz = 0, compact = 0;
+  std::size_t hertz = 0, compact = 0, extended = 0;
   for (const auto& r : envelope.rows) {
     hertz += std::isfinite(r.hertz_error[0]) ? 1 : 0;
     compact += std::isfinite(r.compact_error[0]) ? 1 : 0;
+    extended += std::isfinite(r.extended_error[0]) ? 1 : 0;
   }
-  std::cout << fmt::format("scene envelope: {} sweep cases ({} with a Hertz measurement, {} with a compact one) -> {}\n",
-                           envelope.rows.size(), hertz, compact, envelope_out_);
+  std::cout << fmt::format(
+      "scene envelope: {} sweep cases ({} with a Hertz measurement, {} with a compact one, {} with an extended one) -> {}\n",
+      envelope.rows.size(), hertz, compact, extended, envelope_out_);
   return exit_ok;
 }
 

@@ -113,7 +113,7 @@ GateTable read_gates_file(const std::string& path, const BaselineMargin& margin)
     GateRow row;
     row.origin = path;
     row.model = toml::find<std::string>(g, "model");
-    static const std::set<std::string> models{"hertz", "compact", "full", "gt"};
+    static const std::set<std::string> models{"hertz", "compact", "extended", "full", "gt"};
     if (!models.count(row.model))
       file_error(path, g.at("model"), "unknown model '" + row.model + "' (hertz, compact, full, gt)");
     try {

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "roughsphere/model/extended.hpp"
 #include "roughsphere/model/hertz.hpp"
+#include "roughsphere/model/invalid_input.hpp"
 
 namespace roughsphere::reports {
 namespace {
@@ -36,6 +38,15 @@ std::vector<std::pair<std::string, Predictor>> models_for(const datasets::DataSe
     return Prediction{r.report.usable(), r.a_L_m, r.kappa_m};
   });
   if (const auto hardness = hardness_of(set)) {
+    // The extended model (docs/extended-model.md) needs the plastic law's hardness, as full does.
+    models.emplace_back("extended", [hardness = *hardness](const ContactParameters& c) {
+      try {
+        const ExtendedResult r = extended_model(c, hardness);
+        return Prediction{r.report.usable(), r.a_L_m, r.kappa_m};
+      } catch (const InvalidInput&) {
+        return Prediction{};  // outside the inputs it takes (e.g. c1/E'): not solved, as full's failures
+      }
+    });
     const FullModelOptions full = o.full;
     models.emplace_back("full", [hardness = *hardness, full](const ContactParameters& c) {
       return from_full(solve_plastic(c, hardness, full));

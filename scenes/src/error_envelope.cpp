@@ -15,6 +15,7 @@
 #include "roughsphere/datasets/input_file.hpp"
 
 #include "roughsphere/model/compact.hpp"
+#include "roughsphere/model/extended.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 #include "roughsphere/model/parameter_ranges.hpp"
 
@@ -24,9 +25,16 @@ std::string_view model_name(Model m) {
   switch (m) {
     case Model::hertz: return "hertz";
     case Model::compact: return "compact";
+    case Model::extended: return "extended";
     case Model::full: return "full";
   }
   return "unknown";
+}
+
+std::optional<Model> model_from_name(std::string_view name) {
+  for (Model m : {Model::hertz, Model::compact, Model::extended, Model::full})
+    if (model_name(m) == name) return m;
+  return std::nullopt;
 }
 
 double effective_hardness_ratio(double c1_Pa, double c2, double sigma_m, double slope, double Eprime_Pa) {
@@ -106,7 +114,10 @@ std::optional<double> ErrorEnvelope::bound(Model m, const EnvelopePoint& p, cons
         }
         if (lo == list.size()) return std::nullopt;
         for (std::size_t n : {lo, hi}) {
-          const auto& err = m == Model::hertz ? rows[list[n]].hertz_error : rows[list[n]].compact_error;
+          const EnvelopeRow& row = rows[list[n]];
+          const auto& err = m == Model::hertz     ? row.hertz_error
+                            : m == Model::compact ? row.compact_error
+                                                  : row.extended_error;
           for (int o = 0; o < scalar_output_count; ++o) {
             if (!outputs.has(static_cast<Output>(o))) continue;
             any_output = true;
@@ -143,6 +154,7 @@ ErrorEnvelope envelope_from_sweep(const datasets::SweepTable& sweep, const std::
     r.h = effective_hardness_ratio(c1[i] * Ep[i], c2[i], sigma[i], slope[i], Ep[i]);
     r.hertz_error.fill(nan);
     r.compact_error.fill(nan);
+    r.extended_error.fill(nan);
     if (sweep.status[i] == "converged") {
       const int a = static_cast<int>(Output::a_L), p = static_cast<int>(Output::P0),
                 g = static_cast<int>(Output::gamma), k = static_cast<int>(Output::kappa);
@@ -163,6 +175,18 @@ ErrorEnvelope envelope_from_sweep(const datasets::SweepTable& sweep, const std::
       } catch (const InvalidInput&) {
         // left NaN: no measurement
       }
+      try {
+        // The sweep's plastic law is c1 = (c1/E') E' with exponent c2 (the frame of its rows).
+        const ExtendedResult xr = extended_model(c, MicrohardnessParameters{c1[i] * Ep[i], c2[i]});
+        if (xr.report.usable()) {
+          r.extended_error[a] = std::abs(xr.a_L_ratio / aL[i] - 1.0);
+          r.extended_error[p] = std::abs(xr.P0_ratio / P0[i] - 1.0);
+          r.extended_error[g] = std::abs(xr.gamma / gamma[i] - 1.0);
+          r.extended_error[k] = std::abs(xr.kappa_ratio / kappa[i] - 1.0);
+        }
+      } catch (const InvalidInput&) {
+        // left NaN: outside the extended model's inputs
+      }
     }
     e.rows.push_back(r);
   }
@@ -174,24 +198,27 @@ std::string envelope_to_json(const ErrorEnvelope& e) {
   // One row per line keeps the file diffable; errors are rounded up, never down.
   std::ostringstream out;
   auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : std::string("null"); };
-  out << "{\n  \"schema\": \"roughsphere-scene-envelope\",\n  \"schema_version\": 1,\n";
+  out << "{\n  \"schema\": \"roughsphere-scene-envelope\",\n  \"schema_version\": 2,\n";
   out << "  \"source\": " << nlohmann::json(e.source).dump() << ",\n";
   out << "  \"grid\": " << nlohmann::json(e.grid).dump() << ",\n";
   out << "  \"reference_tolerance\": " << num(e.reference_tolerance) << ",\n";
   out << "  \"method\": " << nlohmann::json(
-      "relative error |model/full - 1| of Hertz and of the compact model (paper coefficients, Eq. 18) "
-      "against the full model, per sweep case, rounded up to 3 significant digits; null where the "
-      "full model did not converge or the compact model is outside P0' >= 0.01. h = c1 (4 sigma/(m "
+      "relative error |model/full - 1| of Hertz, of the compact model (paper coefficients, Eq. 18) "
+      "and of the extended model (docs/extended-model.md) against the full model, per sweep case, "
+      "rounded up to 3 significant digits; null where the full model did not converge or the closed "
+      "form is outside its range (compact: P0' >= 0.01; extended: its fitted envelope). h = c1 (4 sigma/(m "
       "1um))^c2 / E'. Regenerate with: roughsphere scene envelope --out scenes/envelope.json").dump() << ",\n";
   out << "  \"columns\": [\"alpha\", \"tau\", \"c2\", \"c1_over_Eprime\", \"h\", "
          "\"hertz_a_L\", \"hertz_P0\", \"hertz_gamma\", \"hertz_kappa\", "
-         "\"compact_a_L\", \"compact_P0\", \"compact_gamma\", \"compact_kappa\"],\n";
+         "\"compact_a_L\", \"compact_P0\", \"compact_gamma\", \"compact_kappa\", "
+         "\"extended_a_L\", \"extended_P0\", \"extended_gamma\", \"extended_kappa\"],\n";
   out << "  \"rows\": [\n";
   for (std::size_t i = 0; i < e.rows.size(); ++i) {
     const auto& r = e.rows[i];
     out << "    [" << fmt::format("{:.10g}, {:.10g}, {:.10g}, {:.10g}, {:.10g}", r.alpha, r.tau, r.c2, r.c1_over_Eprime, r.h);
     for (double x : r.hertz_error) out << ", " << num(round_up(x));
     for (double x : r.compact_error) out << ", " << num(round_up(x));
+    for (double x : r.extended_error) out << ", " << num(round_up(x));
     out << (i + 1 < e.rows.size() ? "],\n" : "]\n");
   }
   out << "  ]\n}\n";
@@ -211,8 +238,11 @@ ErrorEnvelope read_envelope(const std::string& path) {
   } catch (const std::exception& ex) {
     throw std::runtime_error(path + ": not valid JSON: " + ex.what());
   }
-  if (j.value("schema", "") != "roughsphere-scene-envelope" || j.value("schema_version", 0) != 1)
-    throw std::runtime_error(path + ": not a roughsphere-scene-envelope version 1 file");
+  const int version = j.value("schema", "") == "roughsphere-scene-envelope" ? j.value("schema_version", 0) : 0;
+  if (version != 1 && version != 2)
+    throw std::runtime_error(path + ": not a roughsphere-scene-envelope version 1 or 2 file");
+  // Version 1 has no extended-model columns: read as no measurement (the model is not chosen).
+  const std::size_t columns = version == 1 ? 13 : 17;
   // Every entry is checked before use: a corrupted file (errors of -1, a negative reference
   // tolerance, NaN) would otherwise give negative or zero bounds, and a model chosen on them.
   auto refuse = [&path](const std::string& entry, const std::string& what) -> void {
@@ -247,7 +277,8 @@ ErrorEnvelope read_envelope(const std::string& path) {
   std::size_t index = 0;
   for (const auto& row : j["rows"]) {
     const std::string at = "rows[" + std::to_string(index++) + "]";
-    if (!row.is_array() || row.size() != 13) refuse(at, "a row must be an array of 13 columns");
+    if (!row.is_array() || row.size() != columns)
+      refuse(at, fmt::format("a row of a version {} file must be an array of {} columns", version, columns));
     EnvelopeRow r;
     r.alpha = in_range(ranges::alpha, number(row[0], at + "[0]"), at + " alpha");
     r.tau = in_range(ranges::tau, number(row[1], at + "[1]"), at + " tau");
@@ -258,6 +289,8 @@ ErrorEnvelope read_envelope(const std::string& path) {
     for (int o = 0; o < scalar_output_count; ++o) {
       r.hertz_error[o] = error(row[5 + o], at + "[" + std::to_string(5 + o) + "] (Hertz error)");
       r.compact_error[o] = error(row[9 + o], at + "[" + std::to_string(9 + o) + "] (compact error)");
+      r.extended_error[o] = version == 1 ? std::nan("")
+                                         : error(row[13 + o], at + "[" + std::to_string(13 + o) + "] (extended error)");
     }
     e.rows.push_back(r);
   }

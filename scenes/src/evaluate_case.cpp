@@ -2,6 +2,7 @@
 
 #include "roughsphere/model/compact.hpp"
 #include "roughsphere/model/constants.hpp"
+#include "roughsphere/model/extended.hpp"
 #include "roughsphere/model/full_model.hpp"
 #include "roughsphere/model/hertz.hpp"
 #include "roughsphere/model/invalid_input.hpp"
@@ -66,6 +67,16 @@ CaseAnswer evaluate_case(const SceneContact& sc, std::size_t index, double load_
       case Model::compact: {
         const CompactResult r = compact_model(c);
         ++a.calls.compact;
+        a.report = r.report;
+        put(Output::a_L, a.a_L_m, r.a_L_m);
+        put(Output::P0, a.P0_Pa, r.P0_Pa);
+        put(Output::gamma, a.gamma, r.gamma);
+        put(Output::kappa, a.kappa_m, r.kappa_m);
+        break;
+      }
+      case Model::extended: {
+        const ExtendedResult r = extended_model(c, sc.hardness);
+        ++a.calls.extended;
         a.report = r.report;
         put(Output::a_L, a.a_L_m, r.a_L_m);
         put(Output::P0, a.P0_Pa, r.P0_Pa);

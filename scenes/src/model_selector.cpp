@@ -23,14 +23,18 @@ Selection select_model(const ErrorEnvelope& envelope, const EnvelopePoint& point
               : "forced (--model " + std::string(model_name(*forced)) + "); no measured bound at this contact"};
   }
   if (outputs.needs_profiles()) return full("profiles and the real contact area fraction come from the full model only");
-  for (Model m : {Model::hertz, Model::compact}) {
+  for (Model m : {Model::hertz, Model::compact, Model::extended}) {
     const auto b = envelope.bound(m, point, outputs);
     if (b && *b <= tolerance)
       return {m, b, fmt::format("measured bound {:.3g} <= tolerance {:.3g}", *b, tolerance)};
   }
-  const auto bc = envelope.bound(Model::compact, point, outputs);
-  return full(bc ? fmt::format("compact model's measured bound {:.3g} > tolerance {:.3g}", *bc, tolerance)
-                 : std::string("outside the envelope data (or the full model did not converge there): no measured bound for a cheaper model"));
+  // Why no closed form serves: the best bound measured here, or none at all.
+  std::optional<std::pair<Model, double>> best;
+  for (Model m : {Model::compact, Model::extended})
+    if (const auto b = envelope.bound(m, point, outputs); b && (!best || *b < best->second)) best = {{m, *b}};
+  return full(best ? fmt::format("{} model's measured bound {:.3g} > tolerance {:.3g}", model_name(best->first),
+                                 best->second, tolerance)
+                   : std::string("outside the envelope data (or the full model did not converge there): no measured bound for a cheaper model"));
 }
 
 }  // namespace roughsphere::scenes

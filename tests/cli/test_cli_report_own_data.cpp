@@ -55,7 +55,7 @@ TEST_CASE("report on a set with one quantity, either one, writes the whole repor
       CHECK_THAT(line, Catch::StartsWith(name + ",measured,"));
       CHECK_THAT(line, Catch::Contains(keep == Keep::radius_only ? ",contact_radius," : ",compliance,"));
     }
-    CHECK(rows == 8 * 3);  // 8 points through hertz, compact and full (the set gives c1, c2)
+    CHECK(rows == 8 * 4);  // 8 points through hertz, compact, extended and full (the set gives c1, c2)
   }
   fs::remove_all(dir);
 }

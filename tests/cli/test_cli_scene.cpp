@@ -64,6 +64,13 @@ TEST_CASE("scene run --model forces one model; --out refuses to overwrite withou
   run = run_cli("scene run " + example("bearing-ball.toml") + " --out " + out + " --force");
   CHECK(run.exit_code == 0);
   CHECK(slurp(out) != before);  // automatic choice differs from --model full somewhere
+  // The extended model forced: every answer from it, each with its measured bound (or none).
+  run = run_cli("scene run " + example("light-load-probe.toml") + " --model extended");
+  REQUIRE(run.exit_code == 0);
+  const auto x = nlohmann::json::parse(run.out);
+  CHECK(x["served_by"].size() == 1);
+  CHECK(x["served_by"]["extended"] == x["cases"]);
+  for (const auto& r : x["results"]) CHECK(r["model"] == "extended");
   fs::remove_all(dir);
 }
 

@@ -68,7 +68,7 @@ TEST_CASE("no bound outside the data or where a bracketing row lacks a measureme
   CHECK(e.bound(Model::compact, {0.02, 20.0, 0.0, 0.07}, only(Output::a_L)));
 }
 
-TEST_CASE("the selector picks Hertz, the compact model or the full model where it should") {
+TEST_CASE("the selector picks Hertz, the compact model or the full model where it should (no extended data)") {
   const ErrorEnvelope e = toy_envelope(0.2, 7);
   const OutputSet k = only(Output::kappa);
   // Tolerance 0.05: Hertz's bound 0.011 serves.
@@ -89,7 +89,28 @@ TEST_CASE("the selector picks Hertz, the compact model or the full model where i
   CHECK_FALSE(forced.error_bound);
 }
 
-TEST_CASE("on the shipped envelope: Hertz at the smallest alpha, compact at moderate alpha, full beyond") {
+TEST_CASE("the extended model serves between the compact and the full model, where it is measured") {
+  // The toy rows measure no extended error (NaN by default): it is never chosen.
+  ErrorEnvelope e = toy_envelope(0.2, 7);
+  const OutputSet k = only(Output::kappa);
+  const EnvelopePoint p{0.05, 50.0, 0.0, 0.07};
+  CHECK(select_model(e, p, k, 0.005, false).model == Model::full);
+  CHECK_FALSE(e.bound(Model::extended, p, k));
+  // Measured at 0.003 everywhere: its bound 0.004 meets 0.005, which the compact model's 0.2 does not.
+  for (auto& r : e.rows) r.extended_error.fill(0.003);
+  e.index();
+  const Selection x = select_model(e, p, k, 0.005, false);
+  CHECK(x.model == Model::extended);
+  CHECK(*x.error_bound == Approx(0.003 + 1e-3));
+  // Hertz (0.011) still comes first where it is good enough.
+  CHECK(select_model(e, p, k, 0.05, false).model == Model::hertz);
+  // Tighter than every closed form: the full model, naming the best closed form's bound.
+  const Selection f = select_model(e, p, k, 0.002, false);
+  CHECK(f.model == Model::full);
+  CHECK_THAT(f.note, Catch::Contains("extended model's measured bound 0.004"));
+}
+
+TEST_CASE("on the shipped envelope: Hertz at the smallest alpha, compact at moderate alpha, extended beyond") {
   const ErrorEnvelope& e = roughsphere::test::shipped_envelope();
   OutputSet s;
   for (Output o : {Output::a_L, Output::P0, Output::kappa}) s.add(o);
@@ -103,10 +124,17 @@ TEST_CASE("on the shipped envelope: Hertz at the smallest alpha, compact at mode
   CHECK(mid.model == Model::compact);
   CHECK(*mid.error_bound <= 0.05);
   CHECK(*mid.error_bound > *e.bound(Model::compact, at(1.2e-3), s));
-  CHECK(select_model(e, at(0.5), s, 0.05, false).model == Model::full);
+  // alpha 0.4..0.63: compact 19.5 %, the extended model 1.93 % (the bracketing rows of
+  // scenes/envelope.json, worst of a_L, P0, kappa, read by a script apart from this code).
+  const Selection rough = select_model(e, at(0.5), s, 0.05, false);
+  CHECK(rough.model == Model::extended);
+  CHECK(*rough.error_bound == Approx(0.0193 + 1e-3).margin(1e-4));
+  CHECK(select_model(e, at(0.5), s, 0.01, false).model == Model::full);
   // Asking for gamma too changes the answer: gamma = 1.5 P0' a_L'^2 - 1 magnifies the others'
-  // errors about threefold near gamma = 1/2 (Hertz 4.9 %, compact 3.4 % on those first rows).
-  CHECK(select_model(e, at(1.2e-3), OutputSet::scalars(), 0.02, false).model == Model::full);
+  // errors about threefold near gamma = 1/2 (Hertz 4.9 %, compact 3.4 %, extended 0.82 % on those
+  // first rows).
+  CHECK(select_model(e, at(1.2e-3), OutputSet::scalars(), 0.02, false).model == Model::extended);
+  CHECK(select_model(e, at(1.2e-3), OutputSet::scalars(), 0.005, false).model == Model::full);
   // Below the sweep's smallest tau the data say nothing: full model.
   CHECK(select_model(e, {0.01, 5.0, 0.0, 0.07}, s, 0.5, false).model == Model::full);
 }

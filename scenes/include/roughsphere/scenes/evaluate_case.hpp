@@ -15,7 +15,7 @@
 namespace roughsphere::scenes {
 
 struct SolverCalls {
-  int hertz = 0, compact = 0, full = 0;
+  int hertz = 0, compact = 0, extended = 0, full = 0;
   bool full_profiles = false;  ///< FullModelOptions::profiles was set
 };
 

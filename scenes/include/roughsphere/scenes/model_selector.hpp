@@ -1,6 +1,7 @@
 #pragma once
 // Picks the cheapest model whose measured error bound is within a contact's tolerance:
-// Hertz, then the compact model, then the full model (whose bound is its own grid tolerance).
+// Hertz, then the compact model, then the extended model, then the full model (whose bound is its
+// own grid tolerance).
 #include <optional>
 #include <string>
 
