@@ -10,6 +10,7 @@ add_library(roughsphere_reports
   src/envelope.cpp
   src/validation_run.cpp
   src/physics_figures.cpp
+  src/paper_claims.cpp
   src/report.cpp
 )
 add_library(roughsphere::reports ALIAS roughsphere_reports)

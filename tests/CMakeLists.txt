@@ -36,7 +36,7 @@ roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/test_cli_extend
 add_dependencies(test_cli roughsphere)
 roughsphere_add_test(test_cli_uncertainty SOURCES cli/test_cli_uncertainty.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_uncertainty roughsphere)
-roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp LIBS roughsphere::reports)
+roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp reports/test_paper_claims.cpp LIBS roughsphere::reports)
 
 # The full numerical model (issue 3).
 roughsphere_add_test(test_full_model

@@ -80,6 +80,14 @@ std::string index_html(const ReportData& r, const std::vector<Figure>& figures) 
   if (!r.envelope.points.empty())
     h += fmt::format("<h2>Validity envelope</h2>\n<p>{}</p><p>Source: {}.</p>\n", xml_escape(r.envelope.claim),
                      xml_escape(r.envelope.source));
+  if (!r.paper_claims.empty()) {
+    h += "<h2>The paper's claims, as measured</h2>\n<table><tr><th>claim</th><th>measured</th><th>holds</th>"
+         "<th>fails</th></tr>\n";
+    for (const PaperClaim& c : r.paper_claims)
+      h += fmt::format("<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td></tr>\n",
+                       xml_escape(c.claim), xml_escape(c.measured), xml_escape(c.holds), xml_escape(c.fails));
+    h += "</table>\n";
+  }
   if (!r.speed.empty()) {
     h += "<h2>Speed against error</h2>\n<table><tr><th>model</th><th>nodes</th><th>median time per solve</th>"
          "<th>error in P0'</th><th>error in a_L'</th></tr>\n";

@@ -187,6 +187,7 @@ Report build_report(const ReportRequest& request) {
   d.comparisons = compare_models(sets, vo);
   d.gates = evaluate_gates(gates, d.comparisons, request.baseline_file ? &baseline : nullptr,
                            request.allow_missing);
+  d.paper_claims.push_back(eq20_claim(request.coefficients));
 
   if (request.sweep_file) {
     say(request, "envelope from " + *request.sweep_file);
@@ -196,12 +197,14 @@ Report build_report(const ReportRequest& request) {
       d.envelope = envelope_from_sweep(sweep, name, request.coefficients, kEnvelopeC2, kEnvelopeC1OverE);
       for (double c2 : sweep_c2_values(sweep, kEnvelopeC1OverE))
         d.envelope_panels.push_back(envelope_from_sweep(sweep, name, request.coefficients, c2, kEnvelopeC1OverE));
+      for (PaperClaim& c : sweep_claims(sweep, request.coefficients)) d.paper_claims.push_back(std::move(c));
     } catch (const datasets::DataError& e) {
       throw ReportInputError(e.what());
     } catch (const std::runtime_error& e) {
       throw ReportInputError(*request.sweep_file + ": " + e.what());
     }
   }
+  for (PaperClaim& c : data_claims(d.comparisons)) d.paper_claims.push_back(std::move(c));
   if (request.speed) {
     say(request, "timing the models");
     d.speed = measure_speed_against_error(request.coefficients);

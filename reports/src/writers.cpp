@@ -76,6 +76,9 @@ nlohmann::json summary_json(const ReportData& r) {
                      {"max_error_at", {{"alpha", r.envelope.max_error_alpha}, {"tau", r.envelope.max_error_tau}}},
                      {"points", r.envelope.points.size()}};
   j["envelope"] = env;
+  j["paper_claims"] = nlohmann::json::array();
+  for (const PaperClaim& c : r.paper_claims)
+    j["paper_claims"].push_back({{"claim", c.claim}, {"measured", c.measured}, {"holds", c.holds}, {"fails", c.fails}});
   j["speed"] = nlohmann::json::array();
   for (const SpeedRow& s : r.speed)
     j["speed"].push_back({{"model", s.model}, {"nodes", s.nodes}, {"median_seconds", s.median_seconds},
@@ -120,6 +123,11 @@ std::string summary_markdown(const ReportData& r) {
 
   if (!r.envelope.points.empty())
     md += fmt::format("\n## Validity envelope\n\n{}\n\nSource: {}.\n", r.envelope.claim, r.envelope.source);
+  if (!r.paper_claims.empty()) {
+    md += "\n## The paper's claims, as measured\n\n| claim | measured | holds | fails |\n| --- | --- | --- | --- |\n";
+    for (const PaperClaim& c : r.paper_claims)
+      md += fmt::format("| {} | {} | {} | {} |\n", c.claim, c.measured, c.holds, c.fails);
+  }
   if (!r.speed.empty()) {
     md += "\n## Speed against error\n\n| model | nodes | median time per solve | error P0' | error a_L' |\n"
           "| --- | --- | --- | --- | --- |\n";

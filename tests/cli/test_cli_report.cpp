@@ -34,6 +34,13 @@ TEST_CASE("the shipped data sets pass every accuracy gate (the CI gate)") {
   // Every shipped set is synthetic, and the report says so in its rows.
   for (const auto& s : summary["sets"]) CHECK(s["synthetic"] == true);
   CHECK_THAT(run.out, Catch::Contains("gates passed"));
+  // The paper's claims as measured: Eq. 20, Eqs. 17-18 and the extended model on the shipped
+  // sweep, E'/H_mic, and the data RMS against 6.2 % and 7.7 % (synthetic here, and said so).
+  const auto& claims = summary["paper_claims"];
+  REQUIRE(claims.size() == 6);
+  CHECK_THAT(claims[0]["measured"].get<std::string>(), Catch::Contains("4.75 %"));
+  CHECK_THAT(claims[2]["claim"].get<std::string>(), Catch::Contains("extended model"));
+  CHECK_THAT(claims[4]["measured"].get<std::string>(), Catch::Contains("synthetic"));
   fs::remove_all(dir);
 }
 

@@ -6,6 +6,7 @@
 
 #include "roughsphere/reports/comparison.hpp"
 #include "roughsphere/reports/gates.hpp"
+#include "roughsphere/reports/paper_claims.hpp"
 
 namespace roughsphere::reports {
 
@@ -51,6 +52,7 @@ struct ReportData {
   Envelope envelope;                ///< the paper's slice (c2 = -0.23, c1/E' = 0.056): claim, envelope.csv
   std::vector<Envelope> envelope_panels;  ///< every c2 of the sweep at that c1/E', for the maps
   std::vector<SpeedRow> speed;
+  std::vector<PaperClaim> paper_claims;  ///< the paper's claims as measured (paper_claims.hpp)
   std::vector<std::string> notes;  ///< warnings and findings to show first
   bool all_gates_passed() const {
     for (const GateOutcome& g : gates)
