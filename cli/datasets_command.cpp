@@ -76,6 +76,11 @@ std::vector<std::string> plausibility_warnings(const DataSet& s, const std::stri
   };
   check(PlausibleQuantity::radius, s.rho_m, meta_file + ": set '" + s.name + "': rho =");
   check(PlausibleQuantity::roughness, s.sigma_m, meta_file + ": set '" + s.name + "': sigma =");
+  auto modulus = [&](double Pa, const char* key) {
+    if (auto w = units::implausible_modulus(Pa, meta_file + ": set '" + s.name + "': " + key + " =")) out.push_back(*w);
+  };
+  if (s.has_body_moduli() || !s.Eprime_Pa) modulus(s.E1_Pa, "E1"), modulus(s.E2_Pa, "E2");
+  if (s.Eprime_Pa) modulus(*s.Eprime_Pa, "Eprime");
   double max_load = 0.0;
   for (double F : s.load_N) max_load = std::max(max_load, F);
   const auto& limit = units::plausibility_limit(PlausibleQuantity::load);

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "datasets_truth.hpp"
+#include "roughsphere/datasets/metadata_uncertainty.hpp"
 #include "roughsphere/model/groups.hpp"
 #include "roughsphere/model/hertz.hpp"
 
@@ -84,6 +85,17 @@ nlohmann::json set_details_json(const datasets::DataSet& s, const std::string& f
   j["mu"] = optional_number(s.mu);
   j["digitized"] = s.digitized;
   j["notes"] = s.notes;
+  // The [uncertainty] table (input_uncertainty): null when the set gives none (unknown, nothing
+  // invented); else key -> {"relative": fraction} or {"absolute": SI value, "unit": SI unit}.
+  if (s.input_uncertainty) {
+    nlohmann::json u = nlohmann::json::object();
+    for (const auto& [key, v] : *s.input_uncertainty)
+      u[key] = v.relative ? nlohmann::json{{"relative", v.value}}
+                          : nlohmann::json{{"absolute", v.value}, {"unit", datasets::uncertainty_si_unit(key)}};
+    j["input_uncertainty"] = std::move(u);
+  } else {
+    j["input_uncertainty"] = nullptr;
+  }
   if (const auto& p = s.import_provenance)
     j["import"] = {{"utc", p->imported_utc},
                    {"roughsphere_version", p->roughsphere_version},
@@ -136,6 +148,11 @@ std::string set_details_text(const datasets::DataSet& s, const std::string& file
   out += "\n";
   if (!s.digitized.empty()) out += "  digitized: " + s.digitized + "\n";
   if (!s.notes.empty()) out += "  notes:     " + s.notes + "\n";
+  out += "  input uncertainty: " +
+         (!s.input_uncertainty ? std::string("not given (unknown)")
+          : s.input_uncertainty->empty() ? std::string("none listed")
+                                         : datasets::describe_uncertainties(*s.input_uncertainty)) +
+         "\n";
   if (const auto& p = s.import_provenance)
     out += fmt::format("  imported:  {} by roughsphere {} (commit {}) from {} ({} bytes, SHA-256 {}); "
                        "columns as written: {}\n",

@@ -8,6 +8,7 @@
 #include "coefficients_file.hpp"
 #include "exit_codes.hpp"
 #include "fit_points_source.hpp"
+#include "fit_report_output.hpp"
 #include "option_error.hpp"
 #include "roughsphere/build_info.hpp"
 #include "roughsphere/datasets/metadata.hpp"
@@ -18,14 +19,8 @@ namespace roughsphere::cli {
 namespace {
 
 nlohmann::json to_json(const fitting::ExtendedFitReport& r) {
-  nlohmann::json j;
-  j["correlation"] = "extended";
-  j["status"] = std::string(to_string(r.report.status));
-  j["message"] = r.report.message;
-  j["termination"] = r.termination;
-  j["iterations"] = r.iterations;
-  j["points"] = r.point_count;
-  j["residuals"] = r.residual_count;
+  nlohmann::json j =
+      fit_status_json("extended", r.report, r.termination, r.iterations, r.point_count, r.residual_count);
   j["reduced_chi_square"] = r.reduced_chi_square;
   nlohmann::json c = nlohmann::json::array();
   for (size_t i = 0; i < r.names.size(); ++i)

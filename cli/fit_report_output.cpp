@@ -106,17 +106,19 @@ std::string weights_line(const nlohmann::json& weights) {
   return "weights: " + (s.empty() ? std::string("none") : s);
 }
 
+nlohmann::json fit_status_json(const std::string& correlation, const SolveReport& report,
+                               const std::string& termination, int iterations, int points, int residuals) {
+  return {{"correlation", correlation}, {"status", std::string(to_string(report.status))},
+          {"message", report.message},  {"termination", termination},
+          {"iterations", iterations},   {"points", points},
+          {"residuals", residuals}};
+}
+
 nlohmann::json to_json(const FitResult& r) {
-  nlohmann::json j;
-  j["correlation"] = to_string(r.correlation);
+  nlohmann::json j = fit_status_json(fit_name(r), r.report, r.termination, r.iterations,
+                                     r.point_count, r.residual_count);
   j["description"] = r.description;
   j["data_source"] = r.data_source;
-  j["status"] = std::string(to_string(r.report.status));
-  j["message"] = r.report.message;
-  j["termination"] = r.termination;
-  j["iterations"] = r.iterations;
-  j["points"] = r.point_count;
-  j["residuals"] = r.residual_count;
   j["parameters"] = r.parameter_count;
   j["weighted"] = r.weighted;
   j["weights"] = nlohmann::json::object();
@@ -181,6 +183,18 @@ nlohmann::json to_json(const FitReport& r) {
   return j;
 }
 
+std::string fit_name(const FitResult& fit) {
+  if (fit.correlation != CorrelationKind::all) return to_string(fit.correlation);
+  // The joint fit of `all`: named by the correlations it fits ("eq17+eq18"), not "all".
+  std::string name;
+  for (const CoefficientEstimate& c : fit.coefficients) {
+    if (c.role == CoefficientRole::held) continue;
+    const std::string prefix = c.name.substr(0, c.name.find('['));
+    if (("+" + name + "+").find("+" + prefix + "+") == std::string::npos) name += (name.empty() ? "" : "+") + prefix;
+  }
+  return name.empty() ? std::string(to_string(fit.correlation)) : name;
+}
+
 CoefficientsFile coefficients_file_for(const FitReport& r) {
   CoefficientsFile f;
   f.coefficients = r.coefficients;
@@ -188,12 +202,20 @@ CoefficientsFile coefficients_file_for(const FitReport& r) {
   nlohmann::json not_converged = nlohmann::json::array();
   for (const FitResult& fit : r.fits) {
     if (!fit.usable()) {
-      not_converged.push_back({{"correlation", to_string(fit.correlation)},
-                               {"description", fit.description},
-                               {"status", std::string(to_string(fit.report.status))},
-                               {"termination", fit.termination},
-                               {"iterations", fit.iterations},
-                               {"message", fit.report.usable() ? fit.covariance_message : fit.report.message}});
+      // One object per fit (shape in fitting/README.md): names are strings, the coefficients it
+      // would have fitted are listed by name (they keep their start values), counts are numbers.
+      nlohmann::json kept = nlohmann::json::array();
+      for (const CoefficientEstimate& c : fit.coefficients)
+        if (c.role != CoefficientRole::held) kept.push_back(c.name);
+      nlohmann::json entry = nlohmann::json::object();
+      entry["correlation"] = fit_name(fit);
+      entry["description"] = fit.description;
+      entry["status"] = std::string(to_string(fit.report.status));
+      entry["termination"] = fit.termination;
+      entry["iterations"] = fit.iterations;
+      entry["message"] = fit.report.usable() ? fit.covariance_message : fit.report.message;
+      entry["kept_at_start"] = std::move(kept);
+      not_converged.push_back(std::move(entry));
       continue;
     }
     for (const CoefficientEstimate& c : fit.coefficients) {

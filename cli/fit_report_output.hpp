@@ -29,14 +29,24 @@ inline constexpr double strong_correlation = 0.99;
 /// "alt[1] and alt[2] (alternative radius correlation): r = -0.9987".
 std::vector<std::string> strong_correlation_warnings(const fitting::FitReport& r);
 
+/// The head every fit's JSON starts with (the correlation fits and the extended fit alike):
+/// correlation, status, message, termination, iterations, points, residuals.
+nlohmann::json fit_status_json(const std::string& correlation, const SolveReport& report,
+                               const std::string& termination, int iterations, int points, int residuals);
+
 nlohmann::json to_json(const fitting::FitResult& r);
 nlohmann::json to_json(const fitting::FitReport& r);
 
 /// The coefficients file for a report: coefficients, standard errors of fitted and derived
 /// ones, and `provenance` (the caller adds data, sets, commit). Only usable fits (converged with
 /// a covariance) contribute; the others keep their start values and are listed in
-/// provenance.not_converged (correlation, description, termination, iterations, message).
+/// provenance.not_converged: one object per fit {correlation (fit_name), description, status,
+/// termination, iterations, message, kept_at_start (the coefficient names left at their start)}.
 CoefficientsFile coefficients_file_for(const fitting::FitReport& r);
+
+/// A fit's name: its correlation ("eq17", "alt"), or for the joint fit of `all` the correlations
+/// it fits ("eq17+eq18").
+std::string fit_name(const fitting::FitResult& fit);
 
 /// How each quantity's residuals were weighted, merged over the fits:
 /// {"a_L_ratio": "per_point", "kappa_ratio": "none"} (only quantities with residuals).

@@ -116,8 +116,12 @@ int ReportCommand::run() const {
       throw OptionError("--out", e.what());
     }
     std::error_code ec;
-    if (kind == datasets::TargetKind::regular_file ||
-        (kind == datasets::TargetKind::directory && !fs::is_empty(folder, ec) && !force_))
+    // A report is a folder: a file of that name (even an empty one) is never replaced, and
+    // --force does not change that (it replaces only an earlier report's folder).
+    if (kind == datasets::TargetKind::regular_file)
+      throw OptionError("--out", "'" + out_ + "' is a file, not a folder; a report is written into a folder "
+                                 "(index.html, summary.json, ...): give a folder name, or remove the file yourself");
+    if (kind == datasets::TargetKind::directory && !fs::is_empty(folder, ec) && !force_)
       throw OptionError("--out", "'" + out_ + "' exists and is not empty; pass --force to replace it");
   }
 

@@ -69,7 +69,8 @@ roughsphere_add_test(test_fitting_cli
   SOURCES fitting/test_fit_files.cpp fitting/test_fit_cli.cpp fitting/test_fit_extended.cpp cli/run_cli.cpp
   LIBS roughsphere_cli_lib roughsphere::fitting nlohmann_json::nlohmann_json)
 add_dependencies(test_fitting_cli roughsphere)
-roughsphere_add_test(test_cli_report SOURCES cli/test_cli_report.cpp cli/test_cli_report_own_data.cpp cli/run_cli.cpp
+roughsphere_add_test(test_cli_report SOURCES cli/test_cli_report.cpp cli/test_cli_report_own_data.cpp
+  cli/test_cli_own_data_review.cpp cli/run_cli.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_report roughsphere)
 # Issue 12's own-data journey, as one scenario (import -> fit -> report -> baseline gate).

@@ -1,5 +1,6 @@
 #include "roughsphere/datasets/dataset.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -58,6 +59,21 @@ class Checker {
 };
 
 }  // namespace
+
+std::map<std::string, double> nominal_values_SI(const DataSet& s) {
+  std::map<std::string, double> v{{"sigma", s.sigma_m}, {"m", s.slope}, {"rho", s.rho_m}};
+  if (s.has_body_moduli() || !s.Eprime_Pa) {
+    v["E1"] = s.E1_Pa, v["nu1"] = s.nu1, v["E2"] = s.E2_Pa, v["nu2"] = s.nu2;
+  }
+  if (s.Eprime_Pa) v["Eprime"] = *s.Eprime_Pa;
+  if (s.c1_Pa) v["c1"] = *s.c1_Pa;
+  if (s.c2) v["c2"] = *s.c2;
+  if (s.H_mic_Pa) v["H_mic"] = *s.H_mic_Pa;
+  if (s.mu) v["mu"] = *s.mu;
+  // The load's uncertainty against the smallest load: above it, that point's load is unknown.
+  if (!s.load_N.empty()) v["load"] = *std::min_element(s.load_N.begin(), s.load_N.end());
+  return v;
+}
 
 bool is_valid_set_name(const std::string& name) {
   if (name.empty() || name.size() > 100 || name.front() == '.' || name.front() == '-')
@@ -120,9 +136,12 @@ std::vector<std::string> validation_errors(const DataSet& set) {
   if (set.c2) c.within(ranges::c2, *set.c2, "c2");
   if (set.H_mic_Pa) c.within(ranges::H_mic_Pa, *set.H_mic_Pa, "H_mic_Pa");
   if (set.mu) c.within(ranges::mu, *set.mu, "mu");
-  if (set.input_uncertainty)
+  if (set.input_uncertainty) {
     for (const std::string& problem : input_uncertainty_errors(*set.input_uncertainty))
       c.problems.push_back(problem);
+    for (const std::string& problem : uncertainty_value_errors(*set.input_uncertainty, nominal_values_SI(set)))
+      c.problems.push_back(problem);
+  }
 
   const std::size_t n = set.load_N.size();
   if (n == 0) c.problems.push_back("load_N has no points");

@@ -293,8 +293,16 @@ void read_root(const toml::value& root, ImportMetadata& meta) {
   s.notes = r.text("notes");
 
   const auto& table = root.as_table();
-  if (const auto it = table.find("uncertainty"); it != table.end())
-    s.input_uncertainty = read_uncertainty_table(it->second, file).u;  // metadata_uncertainty.cpp
+  if (const auto it = table.find("uncertainty"); it != table.end()) {
+    const InputUncertainties read = read_uncertainty_table(it->second, file);  // metadata_uncertainty.cpp
+    // An absolute uncertainty not below its value is refused here, with its line (the load's,
+    // against the smallest load, when the points are read: dataset.cpp's validation).
+    const std::map<std::string, double> nominal = nominal_values_SI(s);
+    for (const auto& [key, u] : read.u)
+      for (const std::string& problem : uncertainty_value_errors({{key, u}}, nominal))
+        throw DataError(file, read.line.at(key), problem);
+    s.input_uncertainty = read.u;
+  }
   if (const auto it = table.find("webplotdigitizer"); it != table.end()) {
     const toml::value& w = it->second;
     const std::size_t line = w.location().line();

@@ -1,6 +1,7 @@
 #include "roughsphere/datasets/metadata_uncertainty.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/number_format.hpp"
@@ -34,6 +35,35 @@ const UncertainKey* find(const std::string& key) {
 std::string uncertainty_keys() {
   std::string s;
   for (const UncertainKey& k : uncertain_keys) s += (s.empty() ? "" : ", ") + std::string(k.key);
+  return s;
+}
+
+std::string uncertainty_si_unit(const std::string& key) {
+  const UncertainKey* k = find(key);
+  if (!k) return "";
+  switch (k->dimension) {
+    case Dimension::length: return "m";
+    case Dimension::pressure: return "Pa";
+    case Dimension::force: return "N";
+    default: return "";
+  }
+}
+
+namespace {
+std::string percent_text(double fraction) {  // 0.07 -> "7", not 7.000000000000001
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", 100 * fraction);
+  return text;
+}
+}  // namespace
+
+std::string describe_uncertainties(const std::map<std::string, units::UncertaintyText>& u) {
+  std::string s;
+  for (const auto& [key, v] : u) {
+    const std::string unit = uncertainty_si_unit(key);
+    s += (s.empty() ? "" : ", ") + key + " = " +
+         (v.relative ? percent_text(v.value) + " %" : shortest_repr(v.value) + (unit.empty() ? "" : " " + unit));
+  }
   return s;
 }
 
@@ -89,6 +119,22 @@ std::vector<std::string> input_uncertainty_errors(const std::map<std::string, un
     else if (v.relative && !(v.value < 1.0))
       problems.push_back("relative input uncertainty of " + key + " = " + shortest_repr(100 * v.value) +
                          " % must be below 100 %");
+  }
+  return problems;
+}
+
+std::vector<std::string> uncertainty_value_errors(const std::map<std::string, units::UncertaintyText>& u,
+                                                  const std::map<std::string, double>& nominal_SI) {
+  std::vector<std::string> problems;
+  for (const auto& [key, v] : u) {
+    const auto it = nominal_SI.find(key);
+    if (v.relative || it == nominal_SI.end() || it->second == 0.0 || !(v.value >= std::abs(it->second))) continue;
+    const std::string unit = uncertainty_si_unit(key);
+    const std::string in_unit = unit.empty() ? "" : " " + unit;
+    problems.push_back("the input uncertainty of " + key + " = " + shortest_repr(v.value) + in_unit +
+                       " is not smaller than " + key + " = " + shortest_repr(it->second) + in_unit +
+                       " itself: give a standard uncertainty (one standard deviation) below the value, "
+                       "in the value's unit (or relative, e.g. \"5 %\")");
   }
   return problems;
 }

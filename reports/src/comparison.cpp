@@ -30,6 +30,8 @@ void compute_statistics(Comparison& c) {
     s.tau_max = std::max(s.tau_max, c.tau[i]);
     if (!c.solved[i]) {
       ++s.failed_points;
+      const bool known = i < c.unsolved_reason.size() && !c.unsolved_reason[i].empty();
+      ++s.failed_by_reason[known ? c.unsolved_reason[i] : "unknown"];
       continue;
     }
     const double rel = (c.predicted[i] - c.measured[i]) / c.measured[i];
@@ -44,6 +46,13 @@ void compute_statistics(Comparison& c) {
                            : std::numeric_limits<double>::quiet_NaN();
   if (c.measured.empty()) s.alpha_min = s.alpha_max = s.tau_min = s.tau_max = 0.0;
   c.stats = s;
+}
+
+std::string describe_failures(const ErrorStatistics& s) {
+  std::string text;
+  for (const auto& [reason, count] : s.failed_by_reason)
+    text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + reason;
+  return text;
 }
 
 bool is_pooled(const std::string& set) { return set == pooled_measured || set == pooled_synthetic; }
@@ -68,6 +77,9 @@ Comparison pool(const std::vector<Comparison>& rows, const std::string& model, Q
     append(all.uncertainty, r.uncertainty);
     append(all.hertz_scale, r.hertz_scale);
     all.solved.insert(all.solved.end(), r.solved.begin(), r.solved.end());
+    std::vector<std::string> reasons = r.unsolved_reason;
+    reasons.resize(r.solved.size());  // a row without reasons pools as "unknown"
+    all.unsolved_reason.insert(all.unsolved_reason.end(), reasons.begin(), reasons.end());
   }
   compute_statistics(all);
   return all;

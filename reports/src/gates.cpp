@@ -182,9 +182,16 @@ BaselineRms read_baseline(const std::string& path, std::vector<std::string>* not
           continue;
         }
       }
+      BaselineRow row{c["rms_rel"].get<double>(), synthetic, {}, std::nullopt, std::nullopt};
+      // summary.json's "points" are the solved points, "failed_points" those that did not solve.
+      if (c.contains("points") && c["points"].is_number_unsigned()) {
+        row.solved = c["points"].get<std::size_t>();
+        const std::size_t failed =
+            c.contains("failed_points") && c["failed_points"].is_number_unsigned() ? c["failed_points"].get<std::size_t>() : 0;
+        row.points = *row.solved + failed;
+      }
       out[baseline_key(set, c.at("model").get<std::string>(),
-                       quantity_from_string(c.at("quantity").get<std::string>()))] = {c["rms_rel"].get<double>(),
-                                                                                     synthetic};
+                       quantity_from_string(c.at("quantity").get<std::string>()))] = row;
     }
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": a row of 'comparisons' is not a roughsphere comparison: " + e.what());
@@ -331,7 +338,7 @@ std::vector<GateOutcome> evaluate_gates(const GateTable& gates, const std::vecto
       continue;
     }
     if (match->stats.points == 0) {
-      o.note = "no point could be solved";
+      o.note = "no point could be solved (" + describe_failures(match->stats) + ")";
       out.push_back(o);
       continue;
     }
@@ -339,7 +346,8 @@ std::vector<GateOutcome> evaluate_gates(const GateTable& gates, const std::vecto
     o.measured_rms = match->stats.rms_rel;
     o.passed = std::isfinite(o.measured_rms) && o.measured_rms <= o.limit && match->stats.failed_points == 0;
     if (match->stats.failed_points > 0)
-      o.note = std::to_string(match->stats.failed_points) + " point(s) could not be solved";
+      o.note = std::to_string(match->stats.failed_points) + " point(s) could not be solved (" +
+               describe_failures(match->stats) + ")";
     out.push_back(o);
   }
 
@@ -360,7 +368,8 @@ std::vector<GateOutcome> evaluate_gates(const GateTable& gates, const std::vecto
       o.row.max_rms = o.limit;
       const Comparison* c = find_row(comparisons, o.row.set, o.row.model, o.row.quantity);
       if (!c || c->stats.points == 0) {
-        o.note = c ? "no point could be solved" : why_missing(comparisons, o.row.set, o.row.model, o.row.quantity);
+        o.note = c ? "no point could be solved (" + describe_failures(c->stats) + ")"
+                   : why_missing(comparisons, o.row.set, o.row.model, o.row.quantity);
         o.skipped = allow.allows(o.row.set, o.row.quantity);
         o.passed = o.skipped;
         o.note += o.skipped ? " (allowed by --allow-missing)" : "; " + allow_hint(o.row.set, o.row.quantity);
@@ -398,7 +407,27 @@ std::vector<GateOutcome> evaluate_gates(const GateTable& gates, const std::vecto
       o.synthetic = c->synthetic;
       o.measured_rms = c->stats.rms_rel;
       o.points = c->stats.points;
+      o.total_points = c->stats.points + c->stats.failed_points;
+      o.baseline_points = earlier.points;
+      o.baseline_solved = earlier.solved;
       o.passed = std::isfinite(o.measured_rms) && o.measured_rms <= o.limit;
+      // Fewer points, or fewer solved ones, than the baseline: the RMS is over less data than
+      // the baseline vouched for (3 of 5 points no longer solving can leave the RMS unchanged).
+      std::string counts;
+      auto add_part = [&counts](const std::string& part) { counts += (counts.empty() ? "" : "; ") + part; };
+      if (earlier.points && o.total_points < *earlier.points)
+        add_part(fmt::format("points: baseline {}, new {}", *earlier.points, o.total_points));
+      if (earlier.solved && o.points < *earlier.solved)
+        add_part(fmt::format("solved points: baseline {}, new {}", *earlier.solved, o.points));
+      const bool fewer = !counts.empty();
+      if (c->stats.failed_points > 0) add_part("unsolved now: " + describe_failures(c->stats));
+      if (fewer && allow.allows(o.row.set, o.row.quantity)) {
+        counts += " (allowed by --allow-missing)";
+      } else if (fewer) {
+        o.passed = false;
+        counts += "; " + allow_hint(o.row.set, o.row.quantity);
+      }
+      o.note = counts;
       out.push_back(o);
     }
   }

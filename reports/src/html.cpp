@@ -49,7 +49,7 @@ std::string index_html(const ReportData& r, const std::vector<Figure>& figures) 
                      "<td>{}</td><td>{}</td><td>{:.3g}</td><td>{:.3g}&ndash;{:.3g}</td><td>{:.3g}&ndash;{:.3g}</td></tr>\n",
                      xml_escape(c.set), c.synthetic ? " <span class=\"synthetic\">(synthetic)</span>" : " (measured)",
                      c.model, to_string(c.quantity), c.stats.points,
-                     c.stats.failed_points ? fmt::format(" ({} unsolved)", c.stats.failed_points) : "",
+                     c.stats.failed_points ? fmt::format(" ({} unsolved: {})", c.stats.failed_points, describe_failures(c.stats)) : "",
                      pct(c.stats.rms_rel), pct(c.stats.max_rel), c.stats.worst_alpha, c.stats.alpha_min,
                      c.stats.alpha_max, c.stats.tau_min, c.stats.tau_max);
   h += "</table>\n";

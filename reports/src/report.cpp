@@ -222,7 +222,7 @@ void write_report(const Report& report, const std::string& out_dir, bool force) 
   } catch (const datasets::DataError& e) {
     throw ReportInputError(e.what());
   }
-  if (kind == datasets::TargetKind::regular_file) throw ReportInputError(out_dir + ": exists and is not a folder");
+  if (kind == datasets::TargetKind::regular_file) throw ReportInputError(out_dir + ": is a file, not a folder; a report is written into a folder");
   const fs::path target = fs::absolute(spelled).lexically_normal();
   const fs::path parent = target.parent_path();
   std::error_code ec;
@@ -234,7 +234,7 @@ void write_report(const Report& report, const std::string& out_dir, bool force) 
   datasets::remove_stale_temporaries(parent);
   const auto occupied = [&] {
     const datasets::TargetKind now = datasets::check_output_target(target);
-    if (now == datasets::TargetKind::regular_file) throw ReportInputError(out_dir + ": exists and is not a folder");
+    if (now == datasets::TargetKind::regular_file) throw ReportInputError(out_dir + ": is a file, not a folder; a report is written into a folder");
     std::error_code empty_error;
     return now == datasets::TargetKind::directory && !fs::is_empty(target, empty_error);
   };

@@ -13,12 +13,13 @@ namespace {
 struct Prediction {
   bool usable = false;
   double a_L_m = 0.0, kappa_m = 0.0;
+  Status status = Status::converged;  ///< why not usable, for the report's failure counts
 };
 
 using Predictor = std::function<Prediction(const ContactParameters&)>;
 
 Prediction from_full(const FullModelResult& r) {
-  return {r.report.usable(), r.a_L_m, r.kappa_m};
+  return {r.report.usable(), r.a_L_m, r.kappa_m, r.report.status};
 }
 
 /// The models a set can be run through, by name.
@@ -33,7 +34,7 @@ std::vector<std::pair<std::string, Predictor>> models_for(const datasets::DataSe
   compact.coefficients = o.coefficients;
   models.emplace_back("compact", [compact](const ContactParameters& c) {
     const CompactResult r = compact_model(c, compact);
-    return Prediction{r.report.usable(), r.a_L_m, r.kappa_m};
+    return Prediction{r.report.usable(), r.a_L_m, r.kappa_m, r.report.status};
   });
   if (const auto hardness = hardness_of(set)) {
     const FullModelOptions full = o.full;
@@ -131,6 +132,9 @@ std::vector<Comparison> compare_models(const std::vector<datasets::DataSet>& set
           c.predicted.push_back(p.usable ? predicted : std::numeric_limits<double>::quiet_NaN());
           c.hertz_scale.push_back(scale);
           c.solved.push_back(p.usable && std::isfinite(predicted));
+          c.unsolved_reason.push_back(c.solved.back() ? ""
+                                      : p.usable        ? "not_finite"
+                                                        : std::string(to_string(p.status)));
         };
         add(radius, set.contact_radius_m, set.contact_radius_uncertainty_m, p.a_L_m, h.a_H_m);
         add(compliance, set.compliance_m, set.compliance_uncertainty_m, p.kappa_m, h.kappa_H_m);

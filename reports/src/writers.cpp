@@ -52,6 +52,9 @@ nlohmann::json summary_json(const ReportData& r) {
     j["comparisons"].push_back({{"set", c.set}, {"model", c.model},
                                 {"quantity", to_string(c.quantity)}, {"synthetic", c.synthetic},
                                 {"points", c.stats.points}, {"failed_points", c.stats.failed_points},
+                                {"failed_by_reason", c.stats.failed_by_reason.empty()
+                                                         ? nlohmann::json::object()
+                                                         : nlohmann::json(c.stats.failed_by_reason)},
                                 {"rms_rel", number(c.stats.rms_rel)}, {"max_rel", number(c.stats.max_rel)},
                                 {"worst_alpha", c.stats.worst_alpha},
                                 {"alpha_range", {c.stats.alpha_min, c.stats.alpha_max}},
@@ -67,6 +70,9 @@ nlohmann::json summary_json(const ReportData& r) {
     if (g.synthetic) row["synthetic"] = *g.synthetic;
     if (g.baseline_rms) {
       row["baseline_rms"] = *g.baseline_rms;
+      row["total_points"] = g.total_points;
+      if (g.baseline_points) row["baseline_points"] = *g.baseline_points;
+      if (g.baseline_solved) row["baseline_solved_points"] = *g.baseline_solved;
       row["margin"] = {{"relative", g.margin.relative}, {"absolute", g.margin.absolute}};
     }
     j["gates"].push_back(row);
@@ -110,7 +116,7 @@ std::string summary_markdown(const ReportData& r) {
     md += fmt::format("| {}{} | {} | {} | {}{} | {} | {} | {:.3g} | {:.3g} - {:.3g} | {:.3g} - {:.3g} |\n",
                       c.set, c.synthetic ? " (synthetic)" : " (measured)", c.model, to_string(c.quantity),
                       c.stats.points,
-                      c.stats.failed_points ? fmt::format(" ({} failed)", c.stats.failed_points) : "",
+                      c.stats.failed_points ? fmt::format(" ({} failed: {})", c.stats.failed_points, describe_failures(c.stats)) : "",
                       percent(c.stats.rms_rel), percent(c.stats.max_rel), c.stats.worst_alpha,
                       c.stats.alpha_min, c.stats.alpha_max, c.stats.tau_min, c.stats.tau_max);
 

@@ -245,6 +245,25 @@ TEST_CASE("fit --correlation all keeps the converged fits, lists the others and 
   REQUIRE(converged > 0);
   CHECK(not_converged.size() == failed);
   CHECK(file.at("provenance").at("max_iterations") == 20);
+  // Each entry is one object of names (strings) and counts (numbers), documented in
+  // fitting/README.md; the joint fit is named by its correlations, never "all".
+  for (const auto& n : not_converged) {
+    INFO(n.dump());
+    REQUIRE(n.is_object());
+    for (const char* key : {"correlation", "description", "status", "termination", "message"})
+      CHECK(n.at(key).is_string());
+    CHECK(n.at("iterations").is_number_integer());
+    CHECK(n.at("correlation") != "all");
+    REQUIRE(n.at("kept_at_start").is_array());
+    CHECK_FALSE(n.at("kept_at_start").empty());
+    for (const auto& name : n.at("kept_at_start")) {
+      REQUIRE(name.is_string());
+      // A kept coefficient is the fit's own: "alt[0]" for alt, "eq17[1]" for eq17+eq18.
+      const std::string prefix = name.get<std::string>().substr(0, name.get<std::string>().find('['));
+      CHECK_THAT(n.at("correlation").get<std::string>(), Contains(prefix));
+    }
+  }
+  for (const auto& f : j.at("fits")) CHECK(f.at("correlation") != "all");
   // A fit that did not converge leaves its coefficients at the start (the paper's).
   for (const auto& n : not_converged)
     if (n.at("correlation") == "alt")

@@ -280,3 +280,115 @@ TEST_CASE("default gates sit exactly at the paper's 6.2 % (radius) and 7.7 % (co
   CHECK(limit.at("radius-in") == 0.062);
   CHECK(limit.at("compliance-in") == 0.077);
 }
+
+TEST_CASE("a baseline gate fails when points, or solved points, fall below the baseline's, naming both counts") {
+  // Baseline: 5 points, all solved, RMS 2 % (each point +-2 %). summary.json round trip, so the
+  // counts are read as a user's saved baseline gives them.
+  ReportData r;
+  r.generator = "test";
+  r.comparisons = {make("mine", Quantity::contact_radius, {1, 1, 1, 1, 1}, {1.02, 0.98, 1.02, 0.98, 1.02})};
+  const std::string path = write_temp(summary_json(r).dump());
+  const BaselineRms baseline = read_baseline(path);
+  std::remove(path.c_str());
+  const BaselineRow& row = baseline.at(baseline_key("mine", "compact", Quantity::contact_radius));
+  REQUIRE(row.points == std::size_t{5});
+  REQUIRE(row.solved == std::size_t{5});
+
+  auto baseline_outcome = [&](const std::vector<Comparison>& now, const AllowMissing& allow = {}) {
+    for (const auto& o : evaluate_gates(default_gates(), now, &baseline, allow))
+      if (o.kind == "baseline") return o;
+    FAIL("no baseline row");
+    return GateOutcome{};
+  };
+  // 3 of the 5 no longer solve; the 2 left still give RMS 2 %, inside the margin: the RMS alone passes.
+  Comparison dropped = make("mine", Quantity::contact_radius, {1, 1, 1, 1, 1}, {1.02, 0.98, 1.02, 0.98, 1.02});
+  dropped.solved = {true, true, false, false, false};
+  dropped.unsolved_reason = {"", "", "not_converged", "outside_validity", "outside_validity"};
+  compute_statistics(dropped);
+  REQUIRE(dropped.stats.rms_rel == Approx(0.02));
+  const GateOutcome o = baseline_outcome({dropped});
+  CHECK_FALSE(o.passed);
+  CHECK_THAT(describe(o), Catch::Contains("contact_radius set mine") &&
+                              Catch::Contains("solved points: baseline 5, new 2") &&
+                              Catch::Contains("unsolved now: 1 not_converged, 2 outside_validity") &&
+                              Catch::Contains("--allow-missing mine"));
+  CHECK(o.baseline_solved == std::size_t{5});
+  CHECK(o.points == 2);
+  // Fewer points in the set (3 of 5 rows deleted) fails too.
+  const GateOutcome fewer = baseline_outcome({make("mine", Quantity::contact_radius, {1, 1, 1}, {1.02, 0.98, 1.02})});
+  CHECK_FALSE(fewer.passed);
+  CHECK_THAT(describe(fewer), Catch::Contains("points: baseline 5, new 3"));
+  // Named by --allow-missing: passes, and still says so.
+  const GateOutcome allowed = baseline_outcome({dropped}, AllowMissing{{"mine/contact_radius"}});
+  CHECK(allowed.passed);
+  CHECK_THAT(describe(allowed), Catch::Contains("allowed by --allow-missing"));
+  // The same 5 points, all solved: passes with no note.
+  const GateOutcome same = baseline_outcome(r.comparisons);
+  CHECK(same.passed);
+  CHECK(same.note.empty());
+}
+
+TEST_CASE("a pool in neither run is no failure; a pool in the baseline but missing now fails unless allowed") {
+  // Measured sets only, in the baseline and now: the all-synthetic pool exists in neither.
+  const std::vector<Comparison> measured{make("mine", Quantity::contact_radius, {1, 1}, {1.02, 0.98}),
+                                         pool({make("mine", Quantity::contact_radius, {1, 1}, {1.02, 0.98})},
+                                              "compact", Quantity::contact_radius, false)};
+  ReportData r;
+  r.comparisons = measured;
+  const std::string path = write_temp(summary_json(r).dump());
+  const BaselineRms baseline = read_baseline(path);
+  std::remove(path.c_str());
+  CHECK(baseline.count(baseline_key("all-synthetic", "compact", Quantity::contact_radius)) == 0);
+  for (const auto& o : evaluate_gates(default_gates(), measured, &baseline)) {
+    INFO(describe(o));
+    CHECK(o.passed);
+    if (o.row.set == "all-synthetic") CHECK(o.skipped);  // the bound gate of an empty pool: skipped
+  }
+  // A baseline with an all-synthetic pool, and a run without synthetic sets: that fails.
+  BaselineRms with_pool = baseline;
+  with_pool[baseline_key("all-synthetic", "compact", Quantity::contact_radius)] = {0.01, true, {"gen"}};
+  int failed = 0;
+  for (const auto& o : evaluate_gates(default_gates(), measured, &with_pool)) {
+    if (o.passed) continue;
+    ++failed;
+    CHECK(o.row.set == "all-synthetic");
+    CHECK_THAT(describe(o), Catch::Contains("no synthetic set") && Catch::Contains("--allow-missing all-synthetic"));
+  }
+  CHECK(failed == 1);
+  for (const auto& o : evaluate_gates(default_gates(), measured, &with_pool, AllowMissing{{"all-synthetic"}}))
+    CHECK(o.passed);
+}
+
+TEST_CASE("unsolved points are counted by reason in the statistics, the gate line and summary.json") {
+  Comparison c = make("mine", Quantity::compliance, {1, 1, 1, 1}, {1.01, 0.99, 1.0, 1.0});
+  c.model = "compact";
+  c.solved = {true, true, false, false};
+  c.unsolved_reason = {"", "", "outside_validity", "not_finite"};
+  compute_statistics(c);
+  CHECK(c.stats.failed_points == 2);
+  CHECK(c.stats.failed_by_reason == std::map<std::string, std::size_t>{{"not_finite", 1}, {"outside_validity", 1}});
+  CHECK(describe_failures(c.stats) == "1 not_finite, 1 outside_validity");
+  // Without reasons (an older caller) the failures still count, as "unknown".
+  Comparison bare = c;
+  bare.unsolved_reason.clear();
+  compute_statistics(bare);
+  CHECK(describe_failures(bare.stats) == "2 unknown");
+  // The pool keeps the reasons.
+  CHECK(describe_failures(pool({c, bare}, "compact", Quantity::compliance, false).stats) ==
+        "1 not_finite, 1 outside_validity, 2 unknown");
+  ReportData r;
+  r.comparisons = {c};
+  r.gates = evaluate_gates(default_gates(), r.comparisons, nullptr);
+  bool seen = false;
+  for (const auto& g : r.gates)
+    if (g.row.set == "mine") {
+      seen = true;
+      CHECK_FALSE(g.passed);
+      CHECK_THAT(describe(g), Catch::Contains("2 point(s) could not be solved (1 not_finite, 1 outside_validity)"));
+    }
+  CHECK(seen);
+  const auto j = summary_json(r);
+  CHECK(j["comparisons"][0]["failed_by_reason"]["outside_validity"] == 1);
+  CHECK(j["comparisons"][0]["failed_by_reason"]["not_finite"] == 1);
+  CHECK_THAT(summary_markdown(r), Catch::Contains("(2 failed: 1 not_finite, 1 outside_validity)"));
+}

@@ -1,6 +1,7 @@
 #pragma once
 // One model's predictions of one measured quantity of one data set, and its error statistics.
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,13 @@ struct ErrorStatistics {
   double max_rel = 0.0;           ///< max |model - data| / data (dimensionless)
   double worst_alpha = 0.0;       ///< alpha of the point with max_rel
   double alpha_min = 0.0, alpha_max = 0.0, tau_min = 0.0, tau_max = 0.0;
+  /// Why the failed points did not solve: "outside_validity", "not_converged" (the solver's
+  /// status, status.hpp), "not_finite" (a usable status with a non-finite value) -> count.
+  std::map<std::string, std::size_t> failed_by_reason;
 };
+
+/// "2 outside_validity, 1 not_converged" (empty when no point failed).
+std::string describe_failures(const ErrorStatistics& s);
 
 struct Comparison {
   std::string set;      ///< data set name, or "all-measured" / "all-synthetic" for the pooled rows
@@ -29,6 +36,9 @@ struct Comparison {
   std::vector<double> alpha, tau, load_N, measured, predicted, uncertainty;  // SI
   std::vector<double> hertz_scale;  ///< a_H or kappa_H at each point, for normalised plots (m)
   std::vector<bool> solved;  ///< false where the model returned no usable result
+  /// Per point: "" where solved, else why not (see ErrorStatistics::failed_by_reason). May be
+  /// left empty by a caller that does not know; the failed points then count as "unknown".
+  std::vector<std::string> unsolved_reason;
   ErrorStatistics stats;
 };
 

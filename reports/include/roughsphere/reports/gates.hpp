@@ -65,7 +65,11 @@ struct GateOutcome {
   BaselineMargin margin;  ///< for baseline rows: the margin the limit was computed with
   bool passed = false;
   bool skipped = false;  ///< nothing to gate, and that is allowed (passed is then true)
-  std::size_t points = 0;
+  std::size_t points = 0;  ///< solved points that entered the RMS
+  /// Baseline rows: the baseline's point count and solved count (when its summary.json gives
+  /// them) and this run's; fewer now than in the baseline fails the gate.
+  std::optional<std::size_t> baseline_points, baseline_solved;
+  std::size_t total_points = 0;
   std::string note;  ///< e.g. "no compliance data in this run"
 };
 
@@ -81,6 +85,9 @@ struct BaselineRow {
   /// For a pooled row: the sets it pooled (the baseline's per-set rows of that model, quantity
   /// and kind). A pooled row is compared only when this run pools the same sets.
   std::vector<std::string> members;
+  /// The row's point count (solved + failed) and solved count, when the summary.json gives them
+  /// ("points" and "failed_points"; older ones may not).
+  std::optional<std::size_t> points, solved;
 };
 /// key "set/model/quantity" -> the earlier RMS, as read from an earlier summary.json.
 using BaselineRms = std::map<std::string, BaselineRow>;
@@ -105,7 +112,9 @@ void check_allow_missing_entry(const std::string& entry);
 /// set that is not in the run, or lacks the quantity or the model, fails (unless `allow` names
 /// it); a pooled row with no data is skipped. When a baseline is given, adds one regression row
 /// per baseline key: a key missing from this run fails unless `allow` names it; a pooled key whose
-/// sets differ from this run's pool is skipped with a note naming the difference.
+/// sets differ from this run's pool is skipped with a note naming the difference; a row with
+/// fewer points, or fewer solved points, than the baseline's fails (naming both counts) unless
+/// `allow` names it.
 std::vector<GateOutcome> evaluate_gates(const GateTable& gates,
                                         const std::vector<Comparison>& comparisons,
                                         const BaselineRms* baseline, const AllowMissing& allow = {});

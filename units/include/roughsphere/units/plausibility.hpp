@@ -3,6 +3,7 @@
 // sphere radius above 1 m, an RMS roughness above 0.1 mm, a load above 1 MN. Such a value is
 // accepted and warned about, naming the likely intended unit. Kept apart from the table of
 // allowed ranges (model/parameter_ranges.hpp): these are not limits, only warnings.
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -53,6 +54,21 @@ inline std::optional<std::string> implausible_value(PlausibleQuantity q, double 
   if (q == PlausibleQuantity::load && !has_unit) unit = "mN";
   return who + " " + as_written + " is " + si_text + " " + l.si_unit + ", above " + l.limit_text +
          " (accepted, but likely a unit slip); did you mean " + number + unit + "?";
+}
+
+/// A Young's or effective modulus below this is allowed (polymers, rubbers, gels) but, for the
+/// metals and ceramics the paper's contacts are made of (40 to 400 GPa), almost surely MPa typed
+/// for GPa: "207 MPa" for steel's 207 GPa.
+inline constexpr double modulus_plausible_above_Pa = 1e9;
+
+/// When `si_Pa` is below modulus_plausible_above_Pa: "E1 = 207 MPa is below 1 GPa (accepted: ...);
+/// did you mean 207 GPa?"; else nullopt. `who` names the key or option.
+inline std::optional<std::string> implausible_modulus(double si_Pa, const std::string& who) {
+  if (!(si_Pa < modulus_plausible_above_Pa) || !(si_Pa > 0)) return std::nullopt;
+  char mpa[32];
+  std::snprintf(mpa, sizeof mpa, "%.6g", si_Pa / 1e6);
+  return who + " " + mpa + " MPa is below 1 GPa (accepted: polymers and rubbers are that soft, but metals "
+         "are 40 to 400 GPa, so this is likely a unit slip); did you mean " + mpa + " GPa?";
 }
 
 }  // namespace roughsphere::units
