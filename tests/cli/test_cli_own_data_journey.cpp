@@ -169,6 +169,36 @@ TEST_CASE("the own-data journey: WebPlotDigitizer and table -> import -> fit -> 
     CHECK(nlohmann::json::parse(fit.out).at("weights") == weights.at(set));
   }
 
+  // Weights chosen per quantity within one set: the table without its compliance uncertainty
+  // column weights a_L' by its radius uncertainties and leaves kappa' unweighted (issue 12's
+  // example). The same CSV is also fitted directly (`fit --data CSV --meta TOML`, import's format).
+  {
+    std::ifstream in(dir / "table-both.csv");
+    std::ofstream out(dir / "table-mixed.csv");
+    std::vector<bool> keep;
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      const auto cells = csv_cells(line);
+      if (keep.empty())
+        for (const auto& h : cells) keep.push_back(h.rfind("compliance_uncertainty", 0) != 0);
+      std::string row;
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        if (keep[i]) row += (row.empty() ? "" : ",") + cells[i];
+      out << row << "\n";
+    }
+  }
+  const nlohmann::json mixed_weights{{"a_L_ratio", "per_point"}, {"kappa_ratio", "none"}};
+  REQUIRE(run_cli("datasets import --csv " + q(dir / "table-mixed.csv") + " --meta " + q(dir / "table-both.toml") +
+                  " --out " + q(dir / "mixed.h5")).exit_code == 0);
+  for (const std::string& source : {"--data " + q(dir / "mixed.h5") + " --set table-both",
+                                    "--data " + q(dir / "table-mixed.csv") + " --meta " + q(dir / "table-both.toml")}) {
+    INFO(source);
+    const auto fit = run_cli("fit --correlation eq18 " + source + " --json --force --out " + q(dir / "coefficients-mixed.json"));
+    INFO(fit.err);
+    REQUIRE(fit.exit_code == 0);
+    CHECK(nlohmann::json::parse(fit.out).at("weights") == mixed_weights);
+  }
+
   // --- 4. report: the user's sets alone, then beside the shipped ones ---------------------------
   const auto alone = run_cli("report --no-speed --data " + q(mine) + " --out " + q(dir / "alone"));
   INFO(alone.out << alone.err);
