@@ -415,11 +415,13 @@ std::vector<GateOutcome> evaluate_gates(const GateTable& gates, const std::vecto
       // the baseline vouched for (3 of 5 points no longer solving can leave the RMS unchanged).
       std::string counts;
       auto add_part = [&counts](const std::string& part) { counts += (counts.empty() ? "" : "; ") + part; };
-      if (earlier.points && o.total_points < *earlier.points)
-        add_part(fmt::format("points: baseline {}, new {}", *earlier.points, o.total_points));
-      if (earlier.solved && o.points < *earlier.solved)
+      const bool fewer_points = earlier.points && o.total_points < *earlier.points;
+      const bool fewer_solved = earlier.solved && o.points < *earlier.solved;
+      if (fewer_points) add_part(fmt::format("points: baseline {}, new {}", *earlier.points, o.total_points));
+      // The solved count too, unless the points gone explain it (5 rows deleted, none unsolved).
+      if (fewer_solved && (!fewer_points || *earlier.solved - o.points > *earlier.points - o.total_points))
         add_part(fmt::format("solved points: baseline {}, new {}", *earlier.solved, o.points));
-      const bool fewer = !counts.empty();
+      const bool fewer = fewer_points || fewer_solved;
       if (c->stats.failed_points > 0) add_part("unsolved now: " + describe_failures(c->stats));
       if (fewer && allow.allows(o.row.set, o.row.quantity)) {
         counts += " (allowed by --allow-missing)";

@@ -318,6 +318,7 @@ TEST_CASE("a baseline gate fails when points, or solved points, fall below the b
   const GateOutcome fewer = baseline_outcome({make("mine", Quantity::contact_radius, {1, 1, 1}, {1.02, 0.98, 1.02})});
   CHECK_FALSE(fewer.passed);
   CHECK_THAT(describe(fewer), Catch::Contains("points: baseline 5, new 3"));
+  CHECK_THAT(describe(fewer), !Catch::Contains("solved points"));  // the rows gone explain it
   // Named by --allow-missing: passes, and still says so.
   const GateOutcome allowed = baseline_outcome({dropped}, AllowMissing{{"mine/contact_radius"}});
   CHECK(allowed.passed);
