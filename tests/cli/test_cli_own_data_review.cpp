@@ -36,6 +36,18 @@ CliRun import(const fs::path& csv, const fs::path& toml, const fs::path& h5) {
   return run_cli("datasets import --csv " + q(csv) + " --meta " + q(toml) + " --out " + q(h5) + " --force");
 }
 
+/// Imports the fixture's CSV with its metadata edited: `key = value` in `table` ("" for the top
+/// level, "uncertainty" for [uncertainty]) as NAME.toml into NAME.h5.
+CliRun import_with(const fs::path& dir, const fs::path& csv, const std::string& name, const std::string& table,
+                   const std::string& key, const std::string& value) {
+  const fs::path toml = dir / (name + ".toml");
+  edit_toml(dir / "mine.toml", toml, [&, in = std::string()](const std::string& line) mutable {
+    if (!line.empty() && line[0] == '[') in = line.substr(1, line.find(']') - 1);
+    return in == table && line.rfind(key + " = ", 0) == 0 ? key + " = " + value : line;
+  });
+  return import(csv, toml, dir / (name + ".h5"));
+}
+
 }  // namespace
 
 TEST_CASE("report --out naming an existing file, even an empty one with --force, says a report is a folder") {
@@ -94,25 +106,17 @@ TEST_CASE("datasets show prints the set's input uncertainty ([uncertainty]) as t
   fs::remove_all(dir);
 }
 
-TEST_CASE("import: out-of-range values refused by the range table, implausible ones warned naming the unit slip") {
+TEST_CASE("import: out-of-range values and uncertainties not below their value refused, implausible ones warned") {
   const fs::path dir = fresh_dir("review-import-plausibility");
   const fs::path csv = fixture(dir);
-  auto with = [&](const std::string& name, const std::string& key, const std::string& value) {
-    const fs::path toml = dir / (name + ".toml");
-    edit_toml(dir / "mine.toml", toml, [&, top = true](const std::string& line) mutable {
-      if (!line.empty() && line[0] == '[') top = false;
-      return top && line.rfind(key + " = ", 0) == 0 ? key + " = " + value : line;
-    });
-    return import(csv, toml, dir / (name + ".h5"));
-  };
   // 1e300 mm = 1e297 m: outside rho's range (0, 1e4] m of model/parameter_ranges.hpp.
-  const auto huge = with("huge", "rho", "\"1e300 mm\"");
+  const auto huge = import_with(dir, csv, "huge", "", "rho", "\"1e300 mm\"");
   CHECK(huge.exit_code == 2);
   CHECK_THAT(huge.err, Catch::Contains("rho = 1e+297 m is outside (0, 10000] m"));
   CHECK_FALSE(fs::exists(dir / "huge.h5"));
   // E1 = 207 MPa: inside E's range (1 kPa to 10 TPa: rubbers are MPa), so accepted, but steel is
   // 207 GPa: warned on stderr, naming the likely slip.
-  const auto soft = with("soft", "E1", "\"207 MPa\"");
+  const auto soft = import_with(dir, csv, "soft", "", "E1", "\"207 MPa\"");
   INFO(soft.err);
   CHECK(soft.exit_code == 0);
   CHECK_THAT(soft.err, Catch::Contains("E1 = 207 MPa is below 1 GPa") && Catch::Contains("did you mean 207 GPa?"));
@@ -121,40 +125,27 @@ TEST_CASE("import: out-of-range values refused by the range table, implausible o
   const auto steel = import(csv, dir / "mine.toml", dir / "steel.h5");
   CHECK(steel.exit_code == 0);
   CHECK_THAT(steel.err, !Catch::Contains("below 1 GPa"));
-  fs::remove_all(dir);
-}
 
-TEST_CASE("import: an absolute uncertainty not below its value is refused as a relative one of 100 % is") {
-  const fs::path dir = fresh_dir("review-import-uncertainty");
-  const fs::path csv = fixture(dir);
-  auto with_uncertainty = [&](const std::string& name, const std::string& key, const std::string& value) {
-    const fs::path toml = dir / (name + ".toml");
-    edit_toml(dir / "mine.toml", toml, [&, in_table = false](const std::string& line) mutable {
-      if (line.rfind("[uncertainty]", 0) == 0) in_table = true;
-      else if (!line.empty() && line[0] == '[') in_table = false;
-      return in_table && line == key + " = 0.0" ? key + " = " + value : line;
-    });
-    return import(csv, toml, dir / (name + ".h5"));
-  };
+  // An absolute uncertainty not below its value is refused, as a relative one of 100 % is.
   // 1 km on rho = 12.7 mm: refused, naming the file, the key, both values and their unit.
-  const auto km = with_uncertainty("km", "rho", "\"1 km\"");
+  const auto km = import_with(dir, csv, "km", "uncertainty", "rho", "\"1 km\"");
   CHECK(km.exit_code == 2);
   CHECK_THAT(km.err, Catch::Contains("km.toml:") &&
                          Catch::Contains("input uncertainty of rho = 1000 m is not smaller than rho = 0.0127 m"));
   CHECK_FALSE(fs::exists(dir / "km.h5"));
   // The same rule as the relative one: 100 % is refused, so is 12.7 mm on 12.7 mm.
-  CHECK(with_uncertainty("equal", "rho", "\"12.7 mm\"").exit_code == 2);
-  CHECK(with_uncertainty("percent", "rho", "\"100 %\"").exit_code == 2);
+  CHECK(import_with(dir, csv, "equal", "uncertainty", "rho", "\"12.7 mm\"").exit_code == 2);
+  CHECK(import_with(dir, csv, "percent", "uncertainty", "rho", "\"100 %\"").exit_code == 2);
   // A load uncertainty above the smallest load (1 N) is refused when the points are read.
-  const auto load = with_uncertainty("load", "load", "\"2 N\"");
+  const auto load = import_with(dir, csv, "load", "uncertainty", "load", "\"2 N\"");
   CHECK(load.exit_code == 2);
   CHECK_THAT(load.err, Catch::Contains("input uncertainty of load = 2 N is not smaller than load = 1 N"));
   // A unit of another quantity is refused (a length for a modulus).
-  const auto unit = with_uncertainty("unit", "E1", "\"5 mm\"");
+  const auto unit = import_with(dir, csv, "unit", "uncertainty", "E1", "\"5 mm\"");
   CHECK(unit.exit_code == 2);
   CHECK_THAT(unit.err, Catch::Contains("uncertainty.E1"));
   // Plausible ones pass: 5 um on 12.7 mm, 2 GPa on 207 GPa.
-  CHECK(with_uncertainty("ok", "rho", "\"5 um\"").exit_code == 0);
-  CHECK(with_uncertainty("ok2", "E1", "\"2 GPa\"").exit_code == 0);
+  CHECK(import_with(dir, csv, "ok", "uncertainty", "rho", "\"5 um\"").exit_code == 0);
+  CHECK(import_with(dir, csv, "ok2", "uncertainty", "E1", "\"2 GPa\"").exit_code == 0);
   fs::remove_all(dir);
 }
