@@ -14,6 +14,7 @@
 #include "roughsphere/build_info.hpp"
 #include "roughsphere/datasets/metadata.hpp"
 #include "roughsphere/fitting/fit.hpp"
+#include "roughsphere/model/input_limits.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 
 namespace roughsphere::cli {
@@ -89,6 +90,10 @@ int FitCommand::run() const {
   if (max_iterations_ < 1)
     throw OptionError("--max-iterations", "--max-iterations " + std::to_string(max_iterations_) +
                                               " is out of range: it must be >= 1");
+  // Eq. 19's quadrature (eq20 without --data): refused over its limit, with the estimate.
+  if (!data_ && quadrature_points_ > 0)
+    limits::require_within(limits::Kind::quadrature_points, static_cast<std::uint64_t>(quadrature_points_),
+                           "fit --quadrature-points " + std::to_string(quadrature_points_));
   // Fail before fitting, not after, when the output would be refused (checked again on write).
   check_output_early("--out", out_, force_);
 

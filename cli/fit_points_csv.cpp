@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "option_error.hpp"
+#include "roughsphere/model/input_limits.hpp"
 
 namespace roughsphere::cli {
 namespace {
@@ -106,6 +107,12 @@ fitting::FitTable read_fit_points_csv(std::istream& in, const std::string& name,
       p.*(numeric_columns().at(header[i])) = v;
     }
     table.points.push_back(p);
+    if (table.points.size() > limits::value(limits::Kind::rows)) {
+      // Over the row limit: count the rest (cheap) for the estimate, then refuse.
+      std::size_t rows = table.points.size();
+      while (std::getline(in, line)) rows += !trim(line).empty() && trim(line)[0] != '#';
+      limits::require_within(limits::Kind::rows, rows, "reading the " + std::to_string(rows) + " rows of " + name);
+    }
   }
   if (header.empty()) throw OptionError(option, name + ": no header line (the file is empty)");
   return table;

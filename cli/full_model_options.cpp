@@ -5,6 +5,7 @@
 #include "contact_options.hpp"
 #include "option_error.hpp"
 #include "range_option.hpp"
+#include "roughsphere/model/input_limits.hpp"
 
 namespace roughsphere::cli {
 
@@ -28,7 +29,7 @@ void FullModelCliOptions::register_on(CLI::App& c) {
   c.add_option("--beta", beta, "gt: summit radius beta (e.g. 20um), with --eta");
   c.add_option("--tolerance", tolerance,
                "full, gt: relative accuracy of P0', a_L', kappa' (default 1e-3; 1e-6..0.1)");
-  c.add_option("--nodes", intervals, "full, gt: grid intervals, overriding --tolerance (8..20000)");
+  c.add_option("--nodes", intervals, "full, gt: grid intervals, overriding --tolerance (8..20000, and at most --max-nodes)");
   c.add_option("--profile", profile,
                "full, gt: write the radial profiles to this CSV file (header: column and unit)");
   c.add_flag("--force", force, "overwrite an existing --profile file");
@@ -82,6 +83,9 @@ FullModelOptions FullModelCliOptions::options() const {
   if (tolerance)
     o.tolerance = in_range("--tolerance", ranges::tolerance,
                            parse_option("--tolerance", *tolerance, Dimension::dimensionless));
+  if (intervals && *intervals > 0)
+    limits::require_within(limits::Kind::nodes, static_cast<std::uint64_t>(*intervals),
+                           "--nodes " + std::to_string(*intervals));
   if (intervals) o.intervals = *intervals;
   o.profiles = profile.has_value();
   return o;

@@ -1,6 +1,8 @@
 #include "run_roughsphere.hpp"
 
 #include <CLI/CLI.hpp>
+#include <array>
+#include <cstdint>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -16,7 +18,7 @@
 #include "roughsphere/datasets/temporaries.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 #include "report_command.hpp"
-#include "roughsphere/datasets/input_file.hpp"
+#include "roughsphere/model/input_limits.hpp"
 #include "scene_command.hpp"
 #include "solve_command.hpp"
 #include "sweep_command.hpp"
@@ -25,15 +27,33 @@ namespace roughsphere::cli {
 
 namespace {
 
+// CLI11's PositiveNumber prints its range as 300 digits of DBL_MAX: say what is wanted instead.
+CLI::Validator whole_number_at_least_one(std::string_view flag) {
+  return CLI::Validator(
+      [flag = std::string(flag)](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 19 &&
+                            text.find_first_not_of("0123456789") == std::string::npos;
+        if (digits && std::stoull(text) >= 1) return "";
+        return flag + " " + text + " is not a whole number in [1, 9999999999999999999]";
+      },
+      "N>=1");
+}
+
 int run_command(int argc, char** argv) {
   CLI::App app{"roughsphere: a smooth elastic sphere on a rough flat (Bahrami, Yovanovich & Culham 2005)"};
   app.require_subcommand(1);
   // Limits a user can raise; given anywhere on the line (the subcommands fall through to here).
   app.fallthrough();
-  std::uintmax_t max_file_size = datasets::InputLimits::default_file_size_bytes;
-  app.add_option("--max-file-size", max_file_size,
-                 "largest input file read, in bytes (default 268435456 = 256 MiB)")
-      ->check(CLI::PositiveNumber);
+  // One --max-NAME per row of the limits table (roughsphere/model/input_limits.hpp).
+  std::array<std::uint64_t, limits::kind_count> max_values{};
+  for (const limits::Limit& l : limits::table()) {
+    auto& v = max_values[static_cast<std::size_t>(l.kind)];
+    v = l.default_value;
+    app.add_option(std::string(l.flag), v,
+                   "limit: " + std::string(l.counts) + " (default " + std::to_string(l.default_value) + ")")
+        ->check(whole_number_at_least_one(l.flag))
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one given wins
+  }
   SolveCommand solve(app);
   DatasetsCommand datasets(app);
   FitCommand fit(app);
@@ -62,7 +82,8 @@ int run_command(int argc, char** argv) {
     return exit_bad_input;
   }
 
-  datasets::input_limits().file_size_bytes = max_file_size;
+  for (const limits::Limit& l : limits::table())
+    limits::set_value(l.kind, max_values[static_cast<std::size_t>(l.kind)]);
   try {
     if (solve.selected()) return solve.run();
     if (datasets.selected()) return datasets.run();

@@ -18,12 +18,17 @@
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/sweep_table.hpp"
 #include "roughsphere/model/constants.hpp"
+#include "roughsphere/model/input_limits.hpp"
 #include "roughsphere/model/sweep.hpp"
 #include "roughsphere/units/units.hpp"
 #include "roughsphere/build_info.hpp"
 
 namespace roughsphere::cli {
 namespace {
+
+// One full-model case of the sweep at the default tolerance on one thread: a 16-case grid took
+// 0.78 s with --threads 1 (about 0.3 s of it start-up), about 30 ms a case.
+constexpr double kSweepSecondsPerCase = 30e-3;
 
 /// The sweep's records as columns (SI or dimensionless), one row per case, in case order.
 datasets::SweepTable to_table(const std::vector<SweepRecord>& records, const std::string& grid) {
@@ -124,6 +129,11 @@ int SweepCommand::run() const {
   const datasets::Overwrite overwrite = force_ ? datasets::Overwrite::allow : datasets::Overwrite::refuse;
   check_output_early("--out", out_, force_);
 
+  // Each grid case is one row of the output and one full-model solve (costed at that).
+  const std::uint64_t grid_cases = static_cast<std::uint64_t>(grid.alpha.size()) * grid.tau.size() *
+                                   grid.c2.size() * grid.c1_over_Eprime.size();
+  limits::require_within(limits::Kind::rows, grid_cases,
+                         "a sweep of " + std::to_string(grid_cases) + " grid cases", kSweepSecondsPerCase);
   const std::vector<SweepCase> cases = sweep_cases(grid);
   const ProgressLine progress;
   options.progress = [&progress](std::size_t done, std::size_t total) {

@@ -1,7 +1,7 @@
 # The one table of allowed input ranges (parameter_ranges.hpp): a leaf library with no
 # dependencies, shared by the model and the data-set library so both accept the same values
 # (the data sets still do not depend on the model's computation).
-add_library(roughsphere_parameter_ranges src/parameter_ranges.cpp)
+add_library(roughsphere_parameter_ranges src/parameter_ranges.cpp src/input_limits.cpp)
 add_library(roughsphere::parameter_ranges ALIAS roughsphere_parameter_ranges)
 target_include_directories(roughsphere_parameter_ranges PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roughsphere_parameter_ranges PRIVATE roughsphere_warnings)

@@ -26,7 +26,7 @@ endfunction()
 roughsphere_add_test(test_units SOURCES units/test_units.cpp units/test_uncertainty_text.cpp LIBS roughsphere::units)
 roughsphere_add_test(test_model_foundation
   SOURCES model/test_contact.cpp model/test_hertz.cpp model/test_compact.cpp
-          model/test_bulk_deformation.cpp model/test_elliptic.cpp
+          model/test_bulk_deformation.cpp model/test_elliptic.cpp model/test_input_limits.cpp
   LIBS roughsphere::model)
 # Input-uncertainty propagation (issue 14); Ceres only to check the Dual numbers against ceres::Jet.
 roughsphere_add_test(test_model_uncertainty

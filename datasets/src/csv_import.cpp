@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <cerrno>
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
@@ -12,6 +13,7 @@
 
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/input_file.hpp"
+#include "roughsphere/model/input_limits.hpp"
 #include "roughsphere/datasets/number_format.hpp"
 #include "roughsphere/units/quote.hpp"
 
@@ -79,6 +81,13 @@ std::vector<Line> content_lines(const std::filesystem::path& path) {
     if (t.empty() || t.front() == '#') continue;
     lines.push_back({number, text});
   }
+  // The row and cell limits before any cell is parsed: a header and its data rows.
+  const std::string file = path.string();
+  limits::require_within(limits::Kind::rows, lines.size(),
+                         "reading the " + std::to_string(lines.size()) + " rows of " + file);
+  std::size_t cells = 0;
+  for (const Line& l : lines) cells += 1 + static_cast<std::size_t>(std::count(l.text.begin(), l.text.end(), ','));
+  limits::require_within(limits::Kind::cells, cells, "reading the " + std::to_string(cells) + " cells of " + file);
   return lines;
 }
 

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "roughsphere/datasets/data_error.hpp"
+#include "roughsphere/model/input_limits.hpp"
 
 namespace roughsphere::datasets {
 namespace {
@@ -42,11 +43,6 @@ std::string over_limit(std::uintmax_t size, std::uintmax_t limit) {
 
 }  // namespace
 
-InputLimits& input_limits() {
-  static InputLimits limits;
-  return limits;
-}
-
 std::string read_input_file(const std::filesystem::path& path) {
   const std::string file = path.string();
   // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer, forever.
@@ -61,7 +57,7 @@ std::string read_input_file(const std::filesystem::path& path) {
     throw DataError(file, 0, std::string("cannot stat: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode))
     throw DataError(file, 0, std::string("is ") + kind_of(st.st_mode) + ", not a regular file: only regular files are read");
-  const std::uintmax_t limit = input_limits().file_size_bytes;
+  const std::uintmax_t limit = limits::value(limits::Kind::file_size);
   const auto size = static_cast<std::uintmax_t>(st.st_size);
   if (size > limit) throw DataError(file, 0, over_limit(size, limit));
   std::string bytes(static_cast<std::size_t>(size), '\0');

@@ -10,6 +10,7 @@
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/metadata_uncertainty.hpp"
 #include "roughsphere/datasets/input_file.hpp"
+#include "roughsphere/model/input_limits.hpp"
 #include "roughsphere/datasets/number_format.hpp"
 #include "roughsphere/units/units.hpp"
 
@@ -241,7 +242,13 @@ DataFile read_data_file(const std::filesystem::path& path, const ReadOptions& op
   const std::string bytes = read_input_file(path);
   detail::check_superblock(file, bytes);  // a damaged superblock: refused at once, no child
   detail::probe_in_child(file, [&] { parse_data_file(file, bytes); }, options, bytes.size());
-  return parse_data_file(file, bytes);
+  DataFile data = parse_data_file(file, bytes);
+  // Every command that reads a data file works on its points: the row limit holds for them all.
+  std::uint64_t rows = 0;
+  for (const DataSet& s : data.sets) rows += s.size();
+  limits::require_within(limits::Kind::rows, rows,
+                         "working on the " + std::to_string(rows) + " rows (points of all sets) of " + file);
+  return data;
 }
 
 namespace {

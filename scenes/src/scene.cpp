@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "roughsphere/model/input_limits.hpp"
 #include "roughsphere/model/invalid_input.hpp"
 #include "roughsphere/scenes/toml_reader.hpp"
 
@@ -221,6 +222,9 @@ Scene read_scene(const std::string& path, const MaterialTable& materials) {
   if (!r.has("contact")) throw SceneError(path, 1, "contact", "missing: a scene needs at least one [[contact]]");
   const toml::value& cv = r.at("contact");
   if (!cv.is_array()) r.fail("contact", cv, "expected [[contact]] tables");
+  // The limit first, before any contact is read (each contact's loads are counted below).
+  limits::require_within(limits::Kind::contacts, cv.as_array().size(),
+                         "reading and serving the " + std::to_string(cv.as_array().size()) + " contacts of " + path);
   Scene s;
   s.file = path;
   std::size_t i = 0;
@@ -230,6 +234,8 @@ Scene read_scene(const std::string& path, const MaterialTable& materials) {
     s.contacts.push_back(read_contact(c, i++, path, materials, tol, has_tol, outputs, lines));
   }
   if (s.contacts.empty()) r.fail("contact", cv, "no contacts");
+  limits::require_within(limits::Kind::contacts, s.cases(),
+                         "serving the " + std::to_string(s.cases()) + " contact cases (contacts x loads) of " + path);
   return s;
 }
 

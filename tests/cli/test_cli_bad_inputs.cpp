@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <vector>
 #include <sys/stat.h>
 
 #include "run_cli.hpp"
@@ -180,4 +181,61 @@ TEST_CASE("at least 40 bad inputs are refused with exit 2 and a message naming t
   CHECK(entries == 14);  // only the 14 inputs this test made
   std::printf("bad inputs refused cleanly: %d of %zu\n", refused, cases.size());
   fs::remove_all(dir);
+}
+
+// Issue 13: every input-size limit is enforced where its input is read, named in the message with
+// the estimate, and raising it lets the same input through (so the refusal was the limit's).
+TEST_CASE("each --max-NAME limit refuses an input over it with exit 2, and raising it lets it run") {
+  std::string pattern = (fs::temp_directory_path() / "roughsphere-limits-XXXXXX").string();
+  REQUIRE(mkdtemp(pattern.data()));
+  const std::string d = pattern;
+  const std::string src = roughsphere::test::source_dir();
+  const std::string table = " --csv " + src + "/datasets/examples/example-table.csv --meta " + src +
+                            "/datasets/examples/example-table.toml";
+  const std::string scene = " " + src + "/scenes/examples/bearing-ball.toml";
+  struct Limited {
+    std::string args;     ///< over the limit as given
+    std::string flag;     ///< the limit the message must name, with its value
+    std::string raised;   ///< appended: the same run with the limit raised, which must pass it
+  };
+  const std::vector<Limited> cases{
+      {"fit --correlation eq20 --quadrature-points 2000000000 --out " + d + "/q.json",
+       "the limit is --max-quadrature-points 100000", ""},
+      {"fit --correlation eq20 --quadrature-points 300 --max-quadrature-points 299 --out " + d + "/q1.json",
+       "the limit is --max-quadrature-points 299", " --max-quadrature-points 300"},
+      {"datasets import" + table + " --out " + d + "/i.h5 --max-rows 3", "the limit is --max-rows 3",
+       " --max-rows 1000"},
+      {"datasets import" + table + " --out " + d + "/i2.h5 --max-cells 10", "the limit is --max-cells 10",
+       " --max-cells 100000"},
+      {"datasets validate " + src + "/datasets/data/synthetic-full.h5 --max-rows 5", "the limit is --max-rows 5",
+       " --max-rows 100000000"},
+      {"scene run" + scene + " --out " + d + "/s.csv --max-contacts 1", "the limit is --max-contacts 1",
+       " --max-contacts 1000"},
+      {"solve --model full" + kOk + " --Hmic 3GPa --nodes 5000", "the limit is --max-nodes 3000", ""},
+      {"solve --model full" + kOk + " --Hmic 3GPa --nodes 20 --max-nodes 19", "the limit is --max-nodes 19",
+       " --max-nodes 20"},
+      {"sweep --alpha 0.1,1 --tau 10,100 --c2 -0.2 --c1-over-Eprime 0.03 --out " + d + "/sw.h5 --max-rows 3", "the limit is --max-rows 3",
+       " --max-rows 4"},
+  };
+  for (const Limited& c : cases) {
+    const auto over = run_cli(c.args);
+    INFO(c.args << "\nexit " << over.exit_code << "\nstderr: " << over.err);
+    CHECK(over.exit_code == 2);
+    CHECK_THAT(over.err, Catch::Contains("would take about"));
+    CHECK_THAT(over.err, Catch::Contains(c.flag + "; raise it to run anyway"));
+    CHECK(over.out.empty());
+    if (c.raised.empty()) continue;
+    const auto raised = run_cli(c.args + c.raised);
+    INFO("raised: exit " << raised.exit_code << "\nstderr: " << raised.err);
+    CHECK(raised.exit_code == 0);
+  }
+  // A limit of 0 or a non-number: a short message naming the flag (CLI11's own printed DBL_MAX).
+  for (const std::string bad : {"0", "-1", "x"}) {
+    const auto run = run_cli("solve" + kOk + " --max-file-size " + bad);
+    INFO(bad << ": " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains("--max-file-size " + bad + " is not a whole number"));
+    CHECK(run.err.size() < 200);
+  }
+  fs::remove_all(d);
 }

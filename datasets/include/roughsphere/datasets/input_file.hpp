@@ -10,18 +10,9 @@
 
 namespace roughsphere::datasets {
 
-/// Limits a user can raise (the CLI's --max-file-size). One per process: the CLI sets them once
-/// from its flags before any file is read.
-struct InputLimits {
-  /// 256 MiB: the CSV importer reads about 13 MB/s here, so the default is about 20 s of reading,
-  /// well under a minute; the largest shipped input is 0.6 MB.
-  static constexpr std::uintmax_t default_file_size_bytes = std::uintmax_t{256} << 20;
-  std::uintmax_t file_size_bytes = default_file_size_bytes;
-};
-InputLimits& input_limits();
-
 /// The whole file as bytes. Throws DataError(path, 0, ...) when it is missing, not a regular file,
-/// unreadable, or larger than input_limits().file_size_bytes (the message names --max-file-size).
+/// unreadable, or larger than the file-size limit (roughsphere/model/input_limits.hpp, the CLI's
+/// --max-file-size; the message names it).
 std::string read_input_file(const std::filesystem::path& path);
 
 }  // namespace roughsphere::datasets
