@@ -40,10 +40,10 @@ TEST_CASE("a raised or lowered limit is the one enforced") {
 
 TEST_CASE("the estimate is the count times the measured cost (squared for the full model's nodes)") {
   limits::reset_values();
-  // 2e9 quadrature points at the table's 0.12 ms each: 2.4e5 s = 66.7 h.
+  // 2e9 quadrature points at the table's 120 us each: 2.4e5 s = 66.7 h = 2.78 days.
   CHECK_THROWS_WITH(limits::require_within(limits::Kind::quadrature_points, 2000000000,
                                            "fit --quadrature-points 2000000000"),
-                    "fit --quadrature-points 2000000000 would take about 66.7 h (estimate: 120 us "
+                    "fit --quadrature-points 2000000000 would take about 2.78 days (estimate: 120 us "
                     "per point); the limit is --max-quadrature-points 100000; raise it to run anyway");
   // 10000 nodes at 6.1 us x N^2: 610 s = 10.2 min.
   CHECK_THROWS_WITH(limits::require_within(limits::Kind::nodes, 10000, "--nodes 10000"),

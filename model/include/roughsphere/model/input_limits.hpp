@@ -2,7 +2,7 @@
 // The one table of input-size limits a user can raise (issue 13): each a `--max-NAME` flag with a
 // default that keeps a run under about a minute here. A size over its limit is refused before
 // any work with the estimated time and the flag to raise ("fit --quadrature-points 2000000000
-// would take about 66.7 h (estimate: 120 us per point); the limit is
+// would take about 2.78 days (estimate: 120 us per point); the limit is
 // --max-quadrature-points 100000; raise it to run anyway").
 //
 // Part of the leaf library roughsphere::parameter_ranges (no dependencies), beside the table of
