@@ -14,6 +14,7 @@
 #include "exit_codes.hpp"
 #include "fit_command.hpp"
 #include "option_error.hpp"
+#include "roughsphere/build_info.hpp"
 #include "roughsphere/datasets/data_error.hpp"
 #include "roughsphere/datasets/temporaries.hpp"
 #include "roughsphere/model/invalid_input.hpp"
@@ -42,6 +43,8 @@ CLI::Validator whole_number_at_least_one(std::string_view flag) {
 int run_command(int argc, char** argv) {
   CLI::App app{"roughsphere: a smooth elastic sphere on a rough flat (Bahrami, Yovanovich & Culham 2005)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("roughsphere ") + build_info::version() + " (commit " +
+                                        build_info::git_commit() + ")");
   // Limits a user can raise; given anywhere on the line (the subcommands fall through to here).
   app.fallthrough();
   // One --max-NAME per row of the limits table (roughsphere/model/input_limits.hpp).
@@ -76,6 +79,8 @@ int run_command(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "roughsphere: " << e.what() << '\n';

@@ -239,3 +239,10 @@ TEST_CASE("each --max-NAME limit refuses an input over it with exit 2, and raisi
   }
   fs::remove_all(d);
 }
+
+TEST_CASE("roughsphere --version prints the version and the commit, exit 0") {
+  const auto run = run_cli("--version");
+  CHECK(run.exit_code == 0);
+  // The project's version (CMakeLists.txt project(... VERSION 0.2.0)) and a commit field.
+  CHECK_THAT(run.out, Catch::StartsWith("roughsphere 0.2.0 (commit "));
+}
