@@ -106,14 +106,6 @@ nlohmann::json set_details_json(const datasets::DataSet& s, const std::string& f
                    {"source_units", p->source_units}};
   else
     j["import"] = nullptr;
-  // The [uncertainty] table: each key's standard uncertainty, absolute (SI) or relative (a
-  // fraction); null when the set has none (unknown, nothing invented).
-  if (const auto& u = s.input_uncertainty) {
-    j["input_uncertainty"] = nlohmann::json::object();
-    for (const auto& [key, text] : *u) j["input_uncertainty"][key] = {{"value", text.value}, {"relative", text.relative}};
-  } else {
-    j["input_uncertainty"] = nullptr;
-  }
   const auto g = point_groups(s);
   nlohmann::json points = nlohmann::json::array();
   for (std::size_t i = 0; i < s.size(); ++i) {

@@ -40,7 +40,15 @@ void UncertaintyCliOptions::register_on(CLI::App& c) {
                       ->capture_default_str();
   samples_option = c.add_option("--samples", samples, "monte-carlo: number of draws M (100..10^7)")
                        ->capture_default_str();
-  seed_option = c.add_option("--seed", seed, "monte-carlo: seed of the draws")->capture_default_str();
+  seed_option = c.add_option("--seed", seed, "monte-carlo: seed of the draws (a whole number >= 0)")
+                    ->check(  // "-1" would wrap to 2^64 - 1 silently
+                        [](const std::string& text) {
+                          return text.find_first_not_of("0123456789") == std::string::npos && !text.empty()
+                                     ? std::string()
+                                     : "'" + text + "' is not a whole number >= 0";
+                        },
+                        "INT >= 0")
+                    ->capture_default_str();
 }
 
 bool UncertaintyCliOptions::requested() const {
@@ -67,6 +75,10 @@ uncertainty::Problem UncertaintyCliOptions::problem(const std::string& model,
                                                     const ContactParameters& built,
                                                     const FullModelCliOptions& full,
                                                     const CompactOptions& compact) const {
+  if (model == "extended")
+    throw OptionError("--model", "extended: input uncertainties (--u-NAME) are propagated for hertz, compact, "
+                                 "full and gt; not yet for the extended model (drop the --u-NAME options or "
+                                 "choose one of those models)");
   uncertainty::Problem p;
   p.model = model == "hertz"     ? uncertainty::Model::hertz
             : model == "compact" ? uncertainty::Model::compact
@@ -104,11 +116,15 @@ uncertainty::Problem UncertaintyCliOptions::problem(const std::string& model,
     }
     double u_abs = 0.0;
     if (u_text) {
+      units::UncertaintyText parsed;
       try {
-        u_abs = units::parse_uncertainty(*u_text, in.dimension).absolute_for(value);
+        parsed = units::parse_uncertainty(*u_text, in.dimension);
       } catch (const units::UnitError& e) {
         throw OptionError(option, e.what());
       }
+      if (const auto problem = units::standard_uncertainty_problem(parsed, value))
+        throw OptionError(option, "'" + *u_text + "' " + *problem);
+      u_abs = parsed.absolute_for(value);
     }
     p.inputs.push_back({name, value, u_abs});
   }

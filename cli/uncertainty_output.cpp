@@ -93,7 +93,8 @@ std::string to_table(const PropagationOutcome& o) {
                                    std::string("u(") + output_name(k) + ")", u[kk], units[k],
                                    100.0 * u[kk] / std::abs(y));
     if (o.monte_carlo)
-      line += fmt::format("  95 % [{:.5g}, {:.5g}]", o.monte_carlo->low_95[kk], o.monte_carlo->high_95[kk]);
+      line += fmt::format("  95 % [{:.5g}, {:.5g}]{}", o.monte_carlo->low_95[kk], o.monte_carlo->high_95[kk],
+                          *units[k] ? std::string(" ") + units[k] : std::string());
     // The dominant input: what to measure better.
     double best = -1.0;
     std::string name;

@@ -6,6 +6,7 @@
 #include "roughsphere/model/compact_template.hpp"
 #include "roughsphere/model/constants.hpp"
 #include "roughsphere/model/invalid_input.hpp"
+#include "roughsphere/model/parameter_ranges.hpp"
 
 namespace roughsphere {
 
@@ -32,7 +33,12 @@ CompactResult compact_model(const ContactParameters& contact, const CompactOptio
   out.kappa_m = v.kappa_m;
   out.omega_b_edge_m = v.omega_b_edge_m;
 
-  if (out.P0_ratio < c.eq18_lower_limit) {
+  if (const auto tau_problem = ranges::check(ranges::tau, out.groups.tau, "tau")) {
+    // tau = rho / a_H below 1: the Hertz contact would be wider than the sphere's radius, outside
+    // every case the correlations were fitted on (and outside half-space theory).
+    out.report.status = Status::outside_validity;
+    out.report.message = *tau_problem;
+  } else if (out.P0_ratio < c.eq18_lower_limit) {
     out.report.status = Status::outside_validity;
     out.report.message = "P0' = " + format_number(out.P0_ratio) +
                          " is below 0.01, the smallest value Eqs. 17-18 were fitted on (alpha = " +

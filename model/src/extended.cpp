@@ -6,6 +6,7 @@
 
 #include "roughsphere/model/constants.hpp"
 #include "roughsphere/model/invalid_input.hpp"
+#include "roughsphere/model/parameter_ranges.hpp"
 
 namespace roughsphere {
 namespace {
@@ -31,8 +32,8 @@ ExtendedResult extended_model(const ContactParameters& contact, const Microhardn
                               const ExtendedOptions& options) {
   validate(contact);
   // The checks of the plastic law's constructor (cmy_plastic_law.cpp), without its lambda* root.
-  require_positive("c1_Pa", hardness.c1_Pa, "Pa");
-  require_in_half_open("c2", hardness.c2, "", -1.0, 0.0, Open::lower);
+  ranges::require(ranges::c1_Pa, hardness.c1_Pa);  // the one table, as the full model's law
+  ranges::require(ranges::c2, hardness.c2);
   require_positive("sigma_m", contact.sigma_m, "m");
   require_positive("slope", contact.slope, "(dimensionless)");
   const ExtendedCoefficients& k = options.coefficients;
@@ -61,6 +62,8 @@ ExtendedResult extended_model(const ContactParameters& contact, const Microhardn
   std::string problem = range_problem("alpha", alpha, E::alpha_min, E::alpha_max);
   if (problem.empty()) problem = range_problem("tau", tau, E::tau_min, E::tau_max);
   if (problem.empty()) problem = range_problem("c2", hardness.c2, E::c2_min, E::c2_max);
+  if (problem.empty())
+    problem = range_problem("c1/E'", hardness.c1_Pa / contact.Eprime_Pa, E::c1_over_Eprime_min, E::c1_over_Eprime_max);
   if (!problem.empty()) {
     out.report.status = Status::outside_validity;
     out.report.message = problem;

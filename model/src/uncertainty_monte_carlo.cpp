@@ -89,8 +89,9 @@ MonteCarloResult propagate_monte_carlo(const Problem& p, const MonteCarloOptions
   }
   const std::size_t m = values[0].size();
   if (m < 2)
-    throw InvalidInput("samples", "fewer than 2 of " + std::to_string(options.samples) +
-                                      " draws gave a usable solve");
+    throw InvalidInput("inputs", "fewer than 2 of " + std::to_string(options.samples) +
+                                     " draws gave a usable solve: the input uncertainties take the draws "
+                                     "outside what the model accepts; give smaller ones");
   for (std::size_t k = 0; k < static_cast<std::size_t>(n_outputs); ++k) {
     std::vector<double>& v = values[k];
     double mean = 0.0;

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "run_cli.hpp"
 
@@ -126,4 +128,56 @@ TEST_CASE("solve --model full|gt --json carries u_num from the grid convergence 
   }
   // The closed-form models have no grid.
   CHECK_FALSE(nlohmann::json::parse(run_cli("solve --model compact" + kCase + " --json").out).contains("u_num"));
+}
+
+TEST_CASE("solve refuses what cannot be a standard uncertainty, one rule with the metadata's") {
+  struct Bad {
+    std::string args, option, why;
+  };
+  const std::vector<Bad> cases{
+      // 1e300 N on 50 N: the propagation gave inf with exit 0 before.
+      {"solve" + kCase + " --u-F 1e300N", "--u-F", "not below the value itself"},
+      // 150 %: refused like a metadata [uncertainty] of 100 % or more.
+      {"solve" + kCase + " --u-sigma 150%", "--u-sigma", "below 100 %"},
+      {"solve" + kCase + " --u-sigma 100%", "--u-sigma", "below 100 %"},
+      // The extended model has no propagation yet: said plainly, not blamed on c1, c2, Hmic.
+      {"solve --model extended" + kCase + " --Hmic 3GPa --u-sigma 5%", "--model", "not yet for the extended model"},
+      // A negative seed would wrap to 2^64 - 1.
+      {"solve" + kCase + " --u-sigma 5% --uncertainty monte-carlo --seed -1", "--seed", "not a whole number >= 0"},
+  };
+  for (const Bad& b : cases) {
+    INFO(b.args);
+    const auto run = run_cli(b.args);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(b.option) && Catch::Contains(b.why));
+    CHECK(run.err.size() < 400);  // one line, no 300-digit range
+  }
+  // Just below the value is accepted (u = 49 N on 50 N is a standard uncertainty, if a poor one).
+  CHECK(run_cli("solve" + kCase + " --u-F 49N").exit_code == 0);
+  // Monte Carlo's 95 % interval carries the output's unit in the text.
+  const auto mc = run_cli("solve" + kCase + " --u-sigma 5% --uncertainty monte-carlo --samples 200");
+  REQUIRE(mc.exit_code == 0);
+  const auto at = mc.out.find("u(a_L_m)");
+  REQUIRE(at != std::string::npos);
+  const std::string line = mc.out.substr(at, mc.out.find('\n', at) - at);
+  CHECK_THAT(line, Catch::Contains("95 % [") && Catch::Contains("] m"));
+}
+
+TEST_CASE("solve: the closed forms mark contacts outside their ranges, never converged") {
+  // tau = rho / a_H below 1 (a contact wider than the radius): compact outside_validity, exit 3.
+  const auto tau = run_cli("solve --rho 1mm --Eprime 1GPa --sigma 1um --F 2000N --json");
+  INFO(tau.err);
+  REQUIRE(tau.exit_code == 3);
+  const auto j = nlohmann::json::parse(tau.out);
+  CHECK(j["status"] == "outside_validity");
+  CHECK(j["tau"].get<double>() < 1.0);
+  CHECK_THAT(j["message"].get<std::string>(), Catch::Contains("tau"));
+  // c1/E' = 0.3 GPa / 112 GPa = 0.0027, below the extended model's fitted 0.005.
+  const auto ext = run_cli("solve --model extended" + kCase + " --Hmic 0.3GPa --json");
+  REQUIRE(ext.exit_code == 3);
+  CHECK_THAT(nlohmann::json::parse(ext.out)["message"].get<std::string>(), Catch::Contains("c1/E'"));
+  // GN is a force unit like kN and MN: 0.00005 GN = 50 kN = 5e4 N.
+  const auto gn = run_cli("solve --model hertz --rho 25mm --Eprime 112GPa --sigma 1um --F 0.00005GN --json");
+  REQUIRE(gn.exit_code == 0);
+  CHECK(nlohmann::json::parse(gn.out)["inputs"]["F_N"].get<double>() == Approx(5e4));
 }

@@ -48,9 +48,9 @@ def test_read_datasets_keeps_eprime_provenance_and_input_uncertainty(cli, source
     same_as_show(cli, str(out), got)
     assert got["Eprime_given"] is True and got["Eprime_Pa"] == 113.7e9
     assert got["E1_Pa"] is None and got["nu2"] is None  # not given: None, never 0
-    assert got["input_uncertainty"] == {"sigma": {"value": 0.1, "relative": True},
-                                        "c1": {"value": 0.5e9, "relative": False},
-                                        "load": {"value": 0.0, "relative": False}}
+    assert got["input_uncertainty"] == {"sigma": {"relative": 0.1},
+                                        "c1": {"absolute": 0.5e9, "unit": "Pa"},
+                                        "load": {"absolute": 0.0, "unit": "N"}}
     # provenance of the import: the CSV's name, size and SHA-256 (as `sha256sum` prints it)
     csv = os.path.join(examples, "example-table.csv")
     assert got["import"]["source_file"] == "example-table.csv"

@@ -28,8 +28,8 @@ constexpr std::array<UnitEntry, 8> length_units{{{"m", 1.0},
                                                  {"km", 1e3}}};
 constexpr std::array<UnitEntry, 4> pressure_units{
     {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}}};
-constexpr std::array<UnitEntry, 6> force_units{
-    {{"N", 1.0}, {"mN", 1e-3}, {"uN", 1e-6}, {"\xC2\xB5N", 1e-6}, {"\xCE\xBCN", 1e-6}, {"kN", 1e3}}};
+constexpr std::array<UnitEntry, 8> force_units{
+    {{"N", 1.0}, {"mN", 1e-3}, {"uN", 1e-6}, {"\xC2\xB5N", 1e-6}, {"\xCE\xBCN", 1e-6}, {"kN", 1e3}, {"MN", 1e6}, {"GN", 1e9}}};
 // "1e10/m^2" (the form --help shows) reads as 1e10 1/m^2.
 constexpr std::array<UnitEntry, 6> per_area_units{
     {{"1/m^2", 1.0}, {"1/mm^2", 1e6}, {"1/um^2", 1e12}, {"/m^2", 1.0}, {"/mm^2", 1e6}, {"/um^2", 1e12}}};

@@ -18,6 +18,8 @@ struct ExtendedEnvelope {
   static constexpr double alpha_min = 1e-3, alpha_max = 100.0;
   static constexpr double tau_min = 20.0, tau_max = 1e4;
   static constexpr double c2_min = -0.5, c2_max = 0.0;
+  /// c1 / E' (H_mic / E' for a constant microhardness), the fitted sweep's range (issue 15).
+  static constexpr double c1_over_Eprime_min = 0.005, c1_over_Eprime_max = 0.2;
 };
 
 struct ExtendedResult : CompactResult {
@@ -29,7 +31,7 @@ struct ExtendedResult : CompactResult {
 double extended_h(const ContactParameters& contact, const MicrohardnessParameters& hardness);
 
 /// Evaluates the extended model. Throws InvalidInput on an invalid contact or hardness. Outside
-/// the fitted envelope (alpha, tau, c2) the numbers are computed but the status is
+/// the fitted envelope (alpha, tau, c2, c1/E') the numbers are computed but the status is
 /// outside_validity, naming the value and the range.
 ExtendedResult extended_model(const ContactParameters& contact, const MicrohardnessParameters& hardness,
                               const ExtendedOptions& options = {});
