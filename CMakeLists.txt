@@ -75,6 +75,7 @@ find_package(Ceres 2.1 REQUIRED)
 
 add_subdirectory(units)
 add_subdirectory(datasets)
+add_subdirectory(validation)
 add_subdirectory(fitting)
 add_subdirectory(reports)
 add_subdirectory(scenes)

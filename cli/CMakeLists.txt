@@ -9,7 +9,6 @@ add_library(roughsphere_cli_lib STATIC
   profile_csv.cpp
   datasets_command.cpp
   datasets_summary.cpp
-  datasets_truth.cpp
   coefficients_file.cpp
   fit_points_csv.cpp
   fit_points_source.cpp
@@ -28,7 +27,7 @@ target_link_libraries(roughsphere_cli_lib
   PUBLIC roughsphere::model roughsphere::units roughsphere::fitting CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE roughsphere_warnings)
 # `roughsphere datasets`: the store, the default data folder and the version stamped on generated sets.
-target_link_libraries(roughsphere_cli_lib PUBLIC roughsphere::datasets roughsphere::reports roughsphere::scenes)
+target_link_libraries(roughsphere_cli_lib PUBLIC roughsphere::datasets roughsphere::validation roughsphere::reports roughsphere::scenes)
 
 add_executable(roughsphere main.cpp)
 target_link_libraries(roughsphere PRIVATE roughsphere_cli_lib roughsphere_warnings)

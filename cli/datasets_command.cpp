@@ -8,7 +8,8 @@
 #include <memory>
 
 #include "datasets_summary.hpp"
-#include "datasets_truth.hpp"
+#include "roughsphere/validation/set_contact.hpp"
+#include "roughsphere/validation/truth_models.hpp"
 #include "exit_codes.hpp"
 #include "option_error.hpp"
 #include "output_options.hpp"
@@ -321,7 +322,7 @@ int DatasetsCommand::run_validate() const {
   for (const auto& path : paths) {
     try {
       const DataFile f = datasets::read_data_file(path);
-      for (const auto& s : f.sets) point_groups(s);  // the model accepts every point, too
+      for (const auto& s : f.sets) validation::point_groups(s);  // the model accepts every point, too
       sets += f.sets.size();
       std::cout << "ok " << path << " (" << f.sets.size() << " data sets)\n";
     } catch (const DataError& e) {
@@ -340,7 +341,7 @@ int DatasetsCommand::run_generate() const {
   datasets::GeneratorOptions options;
   options.master_seed = seed_;
   options.program_version = build_info::version();
-  options.truths = datasets_truth_models();
+  options.truths = validation::truth_models();
   if (!truth_.empty()) {
     if (!options.truths.count(truth_)) {
       std::string names;

@@ -6,12 +6,13 @@
 
 #include <algorithm>
 
-#include "datasets_truth.hpp"
-#include "roughsphere/model/groups.hpp"
-#include "roughsphere/model/hertz.hpp"
+#include "roughsphere/validation/set_contact.hpp"
 
 namespace roughsphere::cli {
 namespace {
+
+using validation::PointGroups;
+using validation::point_groups;
 
 struct Range {
   double min, max;
@@ -35,17 +36,6 @@ std::vector<std::string> quantities(const datasets::DataSet& s) {
 }
 
 }  // namespace
-
-std::vector<PointGroups> point_groups(const datasets::DataSet& set) {
-  std::vector<PointGroups> out;
-  for (const double F : set.load_N) {
-    const ContactParameters c = contact_of(set, F);
-    const HertzResult h = hertz(c);
-    const DimensionlessGroups g = groups_of(c, h);
-    out.push_back({h.a_H_m, g.alpha, g.tau});
-  }
-  return out;
-}
 
 nlohmann::json set_summary_json(const datasets::DataSet& s) {
   const auto g = point_groups(s);
@@ -74,7 +64,7 @@ nlohmann::json set_details_json(const datasets::DataSet& s, const std::string& f
   j["E2_Pa"] = bodies ? nlohmann::json(s.E2_Pa) : nlohmann::json(nullptr);
   j["nu2"] = bodies ? nlohmann::json(s.nu2) : nlohmann::json(nullptr);
   j["Eprime_given"] = s.Eprime_Pa.has_value();
-  j["Eprime_Pa"] = contact_of(s, 1.0).Eprime_Pa;
+  j["Eprime_Pa"] = validation::contact_of(s, 1.0).Eprime_Pa;
   j["rho_m"] = s.rho_m;
   j["sigma_m"] = s.sigma_m;
   j["slope"] = s.slope;
@@ -125,10 +115,10 @@ std::string set_details_text(const datasets::DataSet& s, const std::string& file
                                 s.name, file, s.title, s.source, s.synthetic ? "true" : "false", s.materials);
   if (s.has_body_moduli())
     out += fmt::format("  E1 {:.6g} Pa, nu1 {:.6g}; E2 {:.6g} Pa, nu2 {:.6g}; E' {:.6g} Pa{}\n", s.E1_Pa,
-                       s.nu1, s.E2_Pa, s.nu2, contact_of(s, 1.0).Eprime_Pa,
+                       s.nu1, s.E2_Pa, s.nu2, validation::contact_of(s, 1.0).Eprime_Pa,
                        s.Eprime_Pa ? " (as given)" : "");
   else
-    out += fmt::format("  E' {:.6g} Pa (as given; E1, nu1, E2, nu2 not given)\n", contact_of(s, 1.0).Eprime_Pa);
+    out += fmt::format("  E' {:.6g} Pa (as given; E1, nu1, E2, nu2 not given)\n", validation::contact_of(s, 1.0).Eprime_Pa);
   out += fmt::format("  rho {:.6g} m, sigma {:.6g} m, m {:.6g}", s.rho_m, s.sigma_m, s.slope);
   if (s.c1_Pa) out += fmt::format(", c1 {:.6g} Pa, c2 {:.6g}", *s.c1_Pa, *s.c2);
   if (s.H_mic_Pa) out += fmt::format(", H_mic {:.6g} Pa", *s.H_mic_Pa);

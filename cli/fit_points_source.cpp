@@ -20,8 +20,7 @@
 #include "roughsphere/datasets/metadata.hpp"
 #include "roughsphere/datasets/store.hpp"
 #include "roughsphere/datasets/sweep_table.hpp"
-#include "roughsphere/model/hertz.hpp"
-#include "roughsphere/reports/validation_run.hpp"
+#include "roughsphere/validation/set_contact.hpp"
 
 namespace roughsphere::cli {
 namespace {
@@ -94,21 +93,15 @@ fitting::FitTable points_from_data_file(const datasets::DataFile& f) {
   fitting::FitTable table;
   table.source = f.path;
   for (const datasets::DataSet& set : f.sets)
-    for (std::size_t i = 0; i < set.size(); ++i) {
-      const ContactParameters c = reports::contact_of(set, set.load_N[i]);
-      const HertzResult h = hertz(c);
-      const DimensionlessGroups g = groups_of(c, h);
+    for (const validation::NormalisedPoint& n : validation::normalised_points(set)) {
       fitting::FitPoint p;
-      p.alpha = g.alpha;
-      p.tau = g.tau;
+      p.alpha = n.alpha;
+      p.tau = n.tau;
       p.set = set.name;
-      if (set.has_contact_radius()) p.a_L_ratio = set.contact_radius_m[i] / h.a_H_m;
-      if (set.has_compliance()) p.kappa_ratio = set.compliance_m[i] / h.kappa_H_m;
-      // Each quantity is weighted by its own reading's uncertainty, never by the other's.
-      if (!set.contact_radius_uncertainty_m.empty())
-        p.a_L_rel_uncertainty = set.contact_radius_uncertainty_m[i] / set.contact_radius_m[i];
-      if (!set.compliance_uncertainty_m.empty())
-        p.kappa_rel_uncertainty = set.compliance_uncertainty_m[i] / set.compliance_m[i];
+      p.a_L_ratio = n.a_L_ratio;
+      p.kappa_ratio = n.kappa_ratio;
+      p.a_L_rel_uncertainty = n.a_L_rel_uncertainty;
+      p.kappa_rel_uncertainty = n.kappa_rel_uncertainty;
       table.points.push_back(p);
     }
   return table;

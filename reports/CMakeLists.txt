@@ -11,12 +11,14 @@ add_library(roughsphere_reports
   src/validation_run.cpp
   src/physics_figures.cpp
   src/report.cpp
+  src/validation_section.cpp
+  src/validation_gates.cpp
 )
 add_library(roughsphere::reports ALIAS roughsphere_reports)
 target_include_directories(roughsphere_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roughsphere_reports
-  PUBLIC roughsphere::model roughsphere::datasets nlohmann_json::nlohmann_json
+  PUBLIC roughsphere::model roughsphere::datasets roughsphere::validation nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt toml11::toml11 roughsphere_warnings)
 target_compile_features(roughsphere_reports PUBLIC cxx_std_17)
-roughsphere_install_component(reports TARGETS roughsphere_reports COMPONENTS model datasets
+roughsphere_install_component(reports TARGETS roughsphere_reports COMPONENTS model datasets validation
   PACKAGES "nlohmann_json 3.10" fmt toml11)

@@ -36,7 +36,12 @@ roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/test_cli_extend
 add_dependencies(test_cli roughsphere)
 roughsphere_add_test(test_cli_uncertainty SOURCES cli/test_cli_uncertainty.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_uncertainty roughsphere)
-roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp LIBS roughsphere::reports)
+roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp reports/test_validation_section.cpp reports/test_validation_gates.cpp LIBS roughsphere::reports)
+# The validation layer (issue 14): data set -> contacts -> per-point comparison -> V&V 20 statistics.
+roughsphere_add_test(test_validation
+  SOURCES validation/test_set_contact.cpp validation/test_validation_statistics.cpp
+          validation/test_point_comparison.cpp
+  LIBS roughsphere::validation)
 
 # The full numerical model (issue 3).
 roughsphere_add_test(test_full_model
@@ -69,7 +74,7 @@ roughsphere_add_test(test_fitting_cli
   SOURCES fitting/test_fit_files.cpp fitting/test_fit_cli.cpp fitting/test_fit_extended.cpp cli/run_cli.cpp
   LIBS roughsphere_cli_lib roughsphere::fitting nlohmann_json::nlohmann_json)
 add_dependencies(test_fitting_cli roughsphere)
-roughsphere_add_test(test_cli_report SOURCES cli/test_cli_report.cpp cli/test_cli_report_own_data.cpp cli/run_cli.cpp
+roughsphere_add_test(test_cli_report SOURCES cli/test_cli_report.cpp cli/test_cli_report_own_data.cpp cli/test_cli_report_validation.cpp cli/run_cli.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_report roughsphere)
 # Issue 12's own-data journey, as one scenario (import -> fit -> report -> baseline gate).

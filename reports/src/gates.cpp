@@ -16,6 +16,7 @@
 
 #include "roughsphere/datasets/toml_text.hpp"
 #include "roughsphere/datasets/input_file.hpp"
+#include "validation_gate_file.hpp"
 
 namespace roughsphere::reports {
 
@@ -97,7 +98,16 @@ GateTable read_gates_file(const std::string& path, const BaselineMargin& margin)
   if (!file.at("gate").is_array()) file_error(path, file.at("gate"), "gates must be [[gate]] tables");
   for (const toml::value& g : file.at("gate").as_array()) {
     if (!g.is_table()) file_error(path, g, "gates must be [[gate]] tables");
-    static const std::set<std::string> known{"model", "quantity", "set", "max_rms", "reason"};
+    if (g.contains("kind")) {  // "bound" (the default) or "validation" (validation_gates.hpp)
+      if (!g.at("kind").is_string()) file_error(path, g.at("kind"), "kind must be a string");
+      const std::string kind = g.at("kind").as_string();
+      if (kind == "validation") {
+        add_or_replace(out.validation, read_validation_gate(g, path));
+        continue;
+      }
+      if (kind != "bound") file_error(path, g.at("kind"), "unknown gate kind '" + kind + "' (bound, validation)");
+    }
+    static const std::set<std::string> known{"kind", "model", "quantity", "set", "max_rms", "reason"};
     for (const auto& [key, value] : g.as_table())
       if (!known.count(key)) file_error(path, value, "unknown key '" + key + "' in [[gate]]");
     for (const char* required : {"model", "quantity", "set", "max_rms"})
@@ -139,6 +149,7 @@ GateTable merge_gates_file(const GateTable& base, const std::string& path) {
   const GateTable file = read_gates_file(path, base.margin);
   GateTable out = base;
   for (const GateRow& row : file.rows) add_or_replace(out, row);
+  for (const ValidationGateRow& row : file.validation) add_or_replace(out.validation, row);
   out.margin = file.margin;
   if (file.margin_origin != "the defaults") out.margin_origin = file.margin_origin;
   return out;
@@ -229,6 +240,11 @@ void check_allow_missing_entry(const std::string& entry) {
 std::string describe(const GateOutcome& g) {
   const std::string kind = g.synthetic ? std::string(" (") + kind_word(*g.synthetic) + ")" : "";
   std::string line = fmt::format("{} {} set {}{}: ", g.row.model, to_string(g.row.quantity), g.row.set, kind);
+  if (g.kind == "validation") {  // its note says it all (validation_gates.cpp)
+    line += g.note;
+    if (!g.passed) line += "; gate from " + g.row.origin;
+    return line;
+  }
   if (g.kind == "baseline") {
     if (g.baseline_rms && g.points > 0)
       line += fmt::format("baseline RMS {}, new RMS {}, limit {} (margin {:g} % of the baseline + {:g} "

@@ -70,6 +70,8 @@ std::string index_html(const ReportData& r, const std::vector<Figure>& figures) 
   }
   h += "</table>\n";
 
+  h += validation_html(r.validation);
+
   h += "<h2>Data sets</h2>\n<table><tr><th>set</th><th>synthetic</th><th>points</th><th>source</th></tr>\n";
   for (const SetInfo& s : r.sets)
     h += fmt::format("<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}</td><td class=\"l\">{}</td></tr>\n",

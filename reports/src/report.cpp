@@ -125,6 +125,9 @@ GateTable gates_for_run(const ReportRequest& request, const ReportData& d) {
     for (const GateRow& row : shipped.rows)
       if (row.set == "*" || row.set == "all" || is_pooled(row.set) || shipped_sets.count(row.set))
         add_or_replace(gates, row);
+    for (const ValidationGateRow& row : shipped.validation)
+      if (row.set == "*" || row.set == "all" || is_pooled(row.set) || shipped_sets.count(row.set))
+        add_or_replace(gates.validation, row);
     gates.margin = shipped.margin;
     gates.margin_origin = shipped.margin_origin;
   }
@@ -184,9 +187,13 @@ Report build_report(const ReportRequest& request) {
   ValidationOptions vo;
   vo.coefficients = request.coefficients;
   vo.progress = [&](const std::string& s) { say(request, s); };
-  d.comparisons = compare_models(sets, vo);
+  ValidationRun run = run_validation(sets, vo);
+  d.comparisons = std::move(run.comparisons);
+  d.validation = std::move(run.validation);
   d.gates = evaluate_gates(gates, d.comparisons, request.baseline_file ? &baseline : nullptr,
                            request.allow_missing);
+  for (GateOutcome& g : evaluate_validation_gates(gates.validation, d.validation, request.allow_missing))
+    d.gates.push_back(std::move(g));
 
   if (request.sweep_file) {
     say(request, "envelope from " + *request.sweep_file);
@@ -263,6 +270,7 @@ void write_report(const Report& report, const std::string& out_dir, bool force) 
     write("summary.md", summary_markdown(report.data));
     write("gates.junit.xml", junit_xml(report.data));
     write("predictions.csv", predictions_csv(report.data));
+    write("validation.csv", validation_csv(report.data.validation));
     if (!report.data.envelope.points.empty()) write("envelope.csv", envelope_csv(report.data.envelope));
     fs::permissions(temporary, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                                    fs::perms::others_read | fs::perms::others_exec);

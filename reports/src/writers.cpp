@@ -56,6 +56,7 @@ nlohmann::json summary_json(const ReportData& r) {
                                 {"worst_alpha", c.stats.worst_alpha},
                                 {"alpha_range", {c.stats.alpha_min, c.stats.alpha_max}},
                                 {"tau_range", {c.stats.tau_min, c.stats.tau_max}}});
+  j["validation"] = validation_json(r.validation);
   j["gates"] = nlohmann::json::array();
   for (const GateOutcome& g : r.gates) {
     nlohmann::json row{{"kind", g.kind}, {"model", g.row.model}, {"quantity", to_string(g.row.quantity)},
@@ -113,6 +114,8 @@ std::string summary_markdown(const ReportData& r) {
                       c.stats.failed_points ? fmt::format(" ({} failed)", c.stats.failed_points) : "",
                       percent(c.stats.rms_rel), percent(c.stats.max_rel), c.stats.worst_alpha,
                       c.stats.alpha_min, c.stats.alpha_max, c.stats.tau_min, c.stats.tau_max);
+
+  md += validation_markdown(r.validation);
 
   md += "\n## Data sets\n\n| set | synthetic | points | source |\n| --- | --- | --- | --- |\n";
   for (const SetInfo& s : r.sets)

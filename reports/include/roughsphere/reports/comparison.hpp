@@ -4,9 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "roughsphere/validation/quantity.hpp"
+
 namespace roughsphere::reports {
 
-enum class Quantity { contact_radius, compliance };
+using Quantity = validation::Quantity;
 std::string to_string(Quantity q);
 Quantity quantity_from_string(const std::string& name);  ///< throws std::invalid_argument
 /// "contact radius" or "compliance", for text a human reads (plots, captions).

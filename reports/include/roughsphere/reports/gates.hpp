@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "roughsphere/reports/comparison.hpp"
+#include "roughsphere/reports/validation_gates.hpp"
 
 namespace roughsphere::reports {
 
@@ -37,6 +38,7 @@ struct GateTable {
   std::vector<GateRow> rows;
   BaselineMargin margin;
   std::string margin_origin = "the defaults";  ///< the file whose [baseline] set the margin
+  std::vector<ValidationGateRow> validation;  ///< kind = "validation" rows (validation_gates.hpp)
 };
 
 /// The defaults: the compact model, per set ("*") and pooled ("all": measured and synthetic
@@ -56,7 +58,7 @@ GateTable read_gates_file(const std::string& path, const BaselineMargin& margin 
 GateTable merge_gates_file(const GateTable& base, const std::string& path);
 
 struct GateOutcome {
-  std::string kind;  ///< "bound" or "baseline"
+  std::string kind;  ///< "bound", "baseline" or "validation"
   GateRow row;       ///< with set expanded from "*" / "all" to the set's name
   std::optional<bool> synthetic;  ///< the kind of data gated (unknown when the set is absent)
   double measured_rms = 0.0;

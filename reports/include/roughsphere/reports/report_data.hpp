@@ -6,6 +6,7 @@
 
 #include "roughsphere/reports/comparison.hpp"
 #include "roughsphere/reports/gates.hpp"
+#include "roughsphere/reports/validation_section.hpp"
 
 namespace roughsphere::reports {
 
@@ -47,6 +48,7 @@ struct ReportData {
   std::string coefficients;  ///< "paper defaults" or the coefficients file
   std::vector<SetInfo> sets;
   std::vector<Comparison> comparisons;  ///< per set and pooled ("all")
+  std::vector<ValidationRow> validation;  ///< V&V 20 rows, per set and pooled (validation_section.hpp)
   std::vector<GateOutcome> gates;
   Envelope envelope;                ///< the paper's slice (c2 = -0.23, c1/E' = 0.056): claim, envelope.csv
   std::vector<Envelope> envelope_panels;  ///< every c2 of the sweep at that c1/E', for the maps

@@ -1,16 +1,11 @@
-#include "datasets_truth.hpp"
+#include "roughsphere/validation/truth_models.hpp"
 
 #include "roughsphere/model/compact.hpp"
 #include "roughsphere/model/full_model.hpp"
 #include "roughsphere/model/invalid_input.hpp"
-#include "roughsphere/reports/validation_run.hpp"
+#include "roughsphere/validation/set_contact.hpp"
 
-namespace roughsphere::cli {
-
-ContactParameters contact_of(const datasets::DataSet& set, double load_N) {
-  return reports::contact_of(set, load_N);
-}
-
+namespace roughsphere::validation {
 namespace {
 
 /// A truth model from any model solve of the set's specimen at one load (the result gives a_L_m,
@@ -34,18 +29,16 @@ datasets::TruthModel truth_from(Solve solve) {
 
 }  // namespace
 
-std::map<std::string, datasets::TruthModel> datasets_truth_models() {
+std::map<std::string, datasets::TruthModel> truth_models() {
   std::map<std::string, datasets::TruthModel> models;
   models["compact"] = truth_from([](const datasets::DataSet&, const ContactParameters& c) {
     return compact_model(c);
   });
-  // The full numerical model with the set's microhardness (c1, c2 or H_mic).
   models["full"] = truth_from([](const datasets::DataSet& set, const ContactParameters& c) {
-    const auto hardness = reports::hardness_of(set);
+    const auto hardness = hardness_of(set);
     if (!hardness) throw InvalidInput("c1_Pa", "set " + set.name + " gives no microhardness (c1 and c2, or H_mic)");
     return solve_plastic(c, *hardness);
   });
-  // Greenwood-Tripp (elastic asperities) with the set's mu.
   models["greenwood-tripp"] = truth_from([](const datasets::DataSet& set, const ContactParameters& c) {
     if (!set.mu) throw InvalidInput("mu", "set " + set.name + " gives no Greenwood-Tripp mu");
     GreenwoodTrippParameters g;
@@ -55,4 +48,4 @@ std::map<std::string, datasets::TruthModel> datasets_truth_models() {
   return models;
 }
 
-}  // namespace roughsphere::cli
+}  // namespace roughsphere::validation
