@@ -23,6 +23,34 @@ double read_with_scatter(double truth, double rel_sd, PortableNormal& normal) {
   return truth * (1.0 + rel_sd * normal());
 }
 
+/// One truncated deviate (|z| <= 3, by redrawing).
+double truncated_normal(PortableNormal& normal) {
+  for (;;) {
+    const double z = normal();
+    if (z >= -3.0 && z <= 3.0) return z;
+  }
+}
+
+/// Draws the specimen's true sigma, m and c1 (InputDraws); returns the notes' sentence.
+std::string draw_inputs(const InputDraws& d, DataSet& truth, std::uint64_t seed) {
+  // Its own stream, so the readings' scatter is the same with or without draws.
+  PortableNormal normal(splitmix64(seed ^ 0x696e707574735eedULL));
+  std::string drawn;
+  auto draw = [&](const char* name, double& value, double s, const char* unit, double scale) {
+    if (s == 0.0) return;
+    value *= 1.0 + s * truncated_normal(normal);
+    drawn += std::string(drawn.empty() ? "" : ", ") + name + " " + shortest_repr(value * scale) + unit;
+  };
+  draw("sigma", truth.sigma_m, d.sigma_rel_sd, " um", 1e6);
+  draw("m", truth.slope, d.slope_rel_sd, "", 1.0);
+  if (truth.c1_Pa) draw("c1", *truth.c1_Pa, d.c1_rel_sd, " GPa", 1e-9);
+  return "Inputs drawn per set: the truth model saw x = nominal x (1 + s z), z ~ N(0,1) truncated to "
+         "|z| <= 3 (Marsaglia polar, its own stream from the set seed), with s = " +
+         percent(d.sigma_rel_sd) + " for sigma, " + percent(d.slope_rel_sd) + " for m, " +
+         percent(d.c1_rel_sd) + " for c1; drawn: " + drawn +
+         ". The attributes state the nominal values; [uncertainty] states s.";
+}
+
 }  // namespace
 
 std::uint64_t set_seed(std::uint64_t master_seed, const std::string& set_name) {
@@ -39,6 +67,11 @@ DataSet generate_set(const SyntheticFamily& family, const TruthModel& truth,
       throw DataError("", 0, "family '" + name + "': relative scatter " + shortest_repr(s) +
                                  " must be in 0 < s <= 0.05");
   if (family.load_N.empty()) throw DataError("", 0, "family '" + name + "' has no loads");
+  if (const auto& d = family.drawn_inputs)
+    for (const double s : {d->sigma_rel_sd, d->slope_rel_sd, d->c1_rel_sd})
+      if (!(s >= 0.0 && s <= 0.2))
+        throw DataError("", 0, "family '" + name + "': relative input uncertainty " + shortest_repr(s) +
+                                   " must be in 0 <= s <= 0.2");
 
   const std::uint64_t seed = set_seed(master_seed, name);
   PortableNormal normal(seed);
@@ -55,8 +88,8 @@ DataSet generate_set(const SyntheticFamily& family, const TruthModel& truth,
   if (family.measure_compliance) scatter += ", " + percent(sc.compliance_rel_sd) + " for the compliance";
   scatter += "; loads nominal; uncertainty = s x reading.";
   s.notes = s.notes.empty() ? scatter : s.notes + " " + scatter;
-  // The generator scatters only the readings: every input it was given, and the loads, are exact
-  // (u_input = 0, stated, not unknown).
+  // Without draws the generator scatters only the readings: every input it was given, and the
+  // loads, are exact (u_input = 0, stated, not unknown). With draws, sigma, m and c1 carry theirs.
   s.input_uncertainty.emplace();
   for (const char* key : {"sigma", "m", "rho", "E1", "nu1", "E2", "nu2", "load"})
     (*s.input_uncertainty)[key] = units::UncertaintyText{};
@@ -64,13 +97,20 @@ DataSet generate_set(const SyntheticFamily& family, const TruthModel& truth,
   if (s.c2) (*s.input_uncertainty)["c2"] = units::UncertaintyText{};
   if (s.H_mic_Pa) (*s.input_uncertainty)["H_mic"] = units::UncertaintyText{};
   if (s.mu) (*s.input_uncertainty)["mu"] = units::UncertaintyText{};
+  DataSet truth_specimen = s;  // what the truth sees: attributes only, with the drawn inputs
+  if (const auto& d = family.drawn_inputs) {
+    s.notes += " " + draw_inputs(*d, truth_specimen, seed);
+    (*s.input_uncertainty)["sigma"] = units::UncertaintyText{d->sigma_rel_sd, d->sigma_rel_sd > 0.0};
+    (*s.input_uncertainty)["m"] = units::UncertaintyText{d->slope_rel_sd, d->slope_rel_sd > 0.0};
+    if (s.c1_Pa) (*s.input_uncertainty)["c1"] = units::UncertaintyText{d->c1_rel_sd, d->c1_rel_sd > 0.0};
+  }
 
   s.load_N = family.load_N;
   s.contact_radius_m.clear();
   s.compliance_m.clear();
   s.contact_radius_uncertainty_m.clear();
   s.compliance_uncertainty_m.clear();
-  DataSet specimen = s;  // what the truth sees: attributes only
+  DataSet specimen = truth_specimen;
   specimen.load_N.clear();
   for (const double F : family.load_N) {
     const TruthPoint t = truth(specimen, F);
@@ -104,7 +144,7 @@ std::map<std::string, std::vector<DataSet>> generate_synthetic_sets(
                                  "', which this build does not provide (available: " +
                                  (available.empty() ? "none" : available) + ")");
     }
-    files["synthetic-" + truth_name + ".h5"].push_back(
+    files["synthetic-" + truth_name + f.file_suffix + ".h5"].push_back(
         generate_set(f, it->second, truth_name, options.master_seed, options.program_version));
   }
   return files;

@@ -21,6 +21,13 @@
 //   E'/H_mic on the results small.
 // - Greenwood-Tripp families: mu = 4 and mu = 17, the ends of the range over which the paper
 //   compares its trend with Greenwood-Tripp.
+// - The drawn-inputs family (issue 14; file synthetic-full-drawn-inputs.h5): three specimens of
+//   each of two families above, whose true sigma, m and c1 are drawn per set (InputDraws,
+//   generator.hpp) while the set states the nominal values and, as its [uncertainty], the
+//   relative standard uncertainties: sigma 10 % (a profilometer's roughness over a few traces),
+//   m 15 % (the slope depends on the sampling interval; Lambert-Fletcher's correlation scatters
+//   more), c1 10 % (microhardness from a few Vickers indents). Round illustrative values, stated
+//   as such: the family shows the validation with input uncertainty at work.
 #include "roughsphere/datasets/generator.hpp"
 #include "roughsphere/datasets/number_format.hpp"
 
@@ -61,12 +68,21 @@ SyntheticFamily family(const char* name, Plate plate, double rho_mm, double sigm
   return f;
 }
 
+SyntheticFamily drawn(SyntheticFamily f, const char* suffix) {
+  f.specimen.name = "di-" + f.specimen.name + "-" + suffix;
+  f.specimen.title = "Synthetic, inputs drawn per set (sigma, m, c1): " + f.specimen.title.substr(f.specimen.title.find(": ") + 2) +
+                     " (specimen " + suffix + ")";
+  f.drawn_inputs = InputDraws{0.10, 0.15, 0.10};
+  f.file_suffix = "-drawn-inputs";
+  return f;
+}
+
 }  // namespace
 
 const std::vector<SyntheticFamily>& shipped_families() {
   static const std::vector<SyntheticFamily> families = [] {
     const Plate st = Plate::steel, cu = Plate::copper;
-    return std::vector<SyntheticFamily>{
+    std::vector<SyntheticFamily> list{
         // Near-Hertz: smooth surfaces, heavy loads (alpha about 0.008 to 0.4).
         family("ss-r2.5mm-s0.1um", st, 2.5, 0.1, 0.0230, {1, 2, 5, 10, 20}, false),
         family("ss-r25mm-s0.1um", st, 25.0, 0.1, 0.0230, {50, 100, 200, 500, 1000}, false),
@@ -87,6 +103,14 @@ const std::vector<SyntheticFamily>& shipped_families() {
         family("gt-mu17-ss-r25mm-s0.5um", st, 25.0, 0.5, 0.0530, {1, 2, 5, 10, 20, 50, 100, 200}, false,
                "greenwood-tripp", 17.0),
     };
+    // Inputs drawn per set: three specimens each of a steel and a copper transition family.
+    const SyntheticFamily steel = family("ss-r12.7mm-s1.2um", st, 12.7, 1.2, 0.0836, {1, 2, 5, 10, 20, 50, 100}, true);
+    const SyntheticFamily copper = family("sc-r25mm-s6um", cu, 25.0, 6.0, 0.193, {3, 5, 10, 20, 50, 100}, true);
+    for (const char* specimen : {"a", "b", "c"}) {
+      list.push_back(drawn(steel, specimen));
+      list.push_back(drawn(copper, specimen));
+    }
+    return list;
   }();
   return families;
 }

@@ -28,7 +28,7 @@ TEST_CASE("the shipped synthetic sets and the sweep regenerate byte for byte") {
   const auto generated = run_cli("datasets generate --out " + dir.string());
   INFO(generated.err);
   REQUIRE(generated.exit_code == 0);
-  for (const char* name : {"synthetic-full.h5", "synthetic-greenwood-tripp.h5"}) {
+  for (const char* name : {"synthetic-full.h5", "synthetic-greenwood-tripp.h5", "synthetic-full-drawn-inputs.h5"}) {
     INFO(name << ": regenerate with `roughsphere datasets generate --out datasets/data --force`");
     CHECK(bytes(dir / name) == bytes(kData / name));
   }

@@ -186,7 +186,7 @@ TEST_CASE("generated files are identical bytes on every run", "[datasets][genera
     for (const auto& [file, sets] : generate_synthetic_sets(shipped_families(), options))
       write_data_file(dir / run / file, sets, Overwrite::refuse);
   }
-  for (const char* file : {"synthetic-full.h5", "synthetic-greenwood-tripp.h5"}) {
+  for (const char* file : {"synthetic-full.h5", "synthetic-greenwood-tripp.h5", "synthetic-full-drawn-inputs.h5"}) {
     INFO(file);
     const std::string one = test::read_bytes(dir / "one" / file);
     CHECK(one.size() > 10000);
@@ -240,4 +240,59 @@ TEST_CASE("the shipped families cover the experiments' range", "[datasets][gener
   CHECK(with_compliance >= 4);
   CHECK(with_compliance < int(shipped_families().size()));
   CHECK(greenwood_tripp >= 1);
+}
+
+TEST_CASE("drawn inputs: the truth sees drawn sigma, m, c1; the set states nominal and s", "[datasets][generator]") {
+  SyntheticFamily f = test_family({1, 10, 100});
+  const DataSet plain = generate_set(f, hertz_truth, "hertz", 7, "0.0.0-test");
+  f.drawn_inputs = InputDraws{0.10, 0.15, 0.10};
+  std::vector<DataSet> seen;
+  const TruthModel recording = [&seen](const DataSet& s, double F) {
+    seen.push_back(s);
+    return hertz_truth(s, F);
+  };
+  const DataSet drawn = generate_set(f, recording, "hertz", 7, "0.0.0-test");
+  REQUIRE(seen.size() == 3);
+  const DataSet& truth = seen.front();
+  for (const DataSet& s : seen) CHECK(s.sigma_m == truth.sigma_m);  // one draw per set, not per load
+  // Drawn: different from the nominal, within the truncation |z| <= 3.
+  CHECK(truth.sigma_m != f.specimen.sigma_m);
+  CHECK(std::abs(truth.sigma_m / f.specimen.sigma_m - 1.0) <= 3 * 0.10);
+  CHECK(std::abs(truth.slope / f.specimen.slope - 1.0) <= 3 * 0.15);
+  CHECK(std::abs(*truth.c1_Pa / *f.specimen.c1_Pa - 1.0) <= 3 * 0.10);
+  CHECK(truth.c2 == f.specimen.c2);  // not drawn
+  // The set states the nominal values and the relative uncertainties; the rest exact.
+  CHECK(drawn.sigma_m == f.specimen.sigma_m);
+  CHECK(drawn.slope == f.specimen.slope);
+  REQUIRE(drawn.input_uncertainty);
+  const auto& u = *drawn.input_uncertainty;
+  CHECK(u.at("sigma").relative);
+  CHECK(u.at("sigma").value == 0.10);
+  CHECK(u.at("m").value == 0.15);
+  CHECK(u.at("c1").value == 0.10);
+  CHECK(u.at("load").value == 0.0);
+  CHECK(u.at("c2").value == 0.0);
+  CHECK_THAT(drawn.notes, Contains("Inputs drawn per set") && Contains("drawn: sigma "));
+  // The readings' scatter comes from its own stream: with the Hertz stand-in (which ignores sigma,
+  // m and c1) the readings are the same bits with or without draws.
+  CHECK(drawn.contact_radius_m == plain.contact_radius_m);
+  CHECK(drawn.compliance_m == plain.compliance_m);
+  // Out of range: refused, naming the family.
+  f.drawn_inputs->slope_rel_sd = 0.5;
+  CHECK_THROWS_WITH(generate_set(f, hertz_truth, "hertz", 7, "0.0.0-test"),
+                    Contains("test-family") && Contains("0 <= s <= 0.2"));
+}
+
+TEST_CASE("drawn-inputs families go to their own file", "[datasets][generator]") {
+  GeneratorOptions options;
+  options.program_version = "0.0.0-test";
+  options.truths["full"] = hertz_truth;
+  options.truths["greenwood-tripp"] = hertz_truth;
+  const auto files = generate_synthetic_sets(shipped_families(), options);
+  REQUIRE(files.count("synthetic-full-drawn-inputs.h5"));
+  for (const DataSet& s : files.at("synthetic-full-drawn-inputs.h5")) {
+    CHECK(s.name.rfind("di-", 0) == 0);
+    CHECK(s.input_uncertainty->at("sigma").value > 0.0);
+  }
+  for (const DataSet& s : files.at("synthetic-full.h5")) CHECK(s.input_uncertainty->at("sigma").value == 0.0);
 }

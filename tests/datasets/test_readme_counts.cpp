@@ -49,7 +49,7 @@ TEST_CASE("datasets/data/README.md states each shipped file's set and point coun
           "[datasets][shipped][docs]") {
   const fs::path data = fs::path(test::source_dir()) / "datasets" / "data";
   const std::string readme = read_text(data / "README.md");
-  for (const char* file : {"synthetic-full.h5", "synthetic-greenwood-tripp.h5"}) {
+  for (const char* file : {"synthetic-full.h5", "synthetic-greenwood-tripp.h5", "synthetic-full-drawn-inputs.h5"}) {
     INFO(file);
     const Counts claim = claimed_for(readme, file);
     const Counts truth = counts_of(data / file);

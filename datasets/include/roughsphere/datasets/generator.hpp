@@ -43,6 +43,17 @@ struct ScatterModel {
   double compliance_rel_sd = 0.04;      ///< relative standard deviation of a compliance reading
 };
 
+/// Inputs drawn per set (issue 14): the specimen the truth model sees has
+/// x = x_nominal (1 + s z), z ~ N(0, 1) truncated to |z| <= 3 by redrawing (its own stream, seeded
+/// from the set seed), while the set states the nominal x and, in its [uncertainty] table, the
+/// relative standard uncertainty s (the truncation makes the true spread 0.987 s: s is slightly
+/// conservative). s = 0: the input is exact. 0 <= s <= 0.2.
+struct InputDraws {
+  double sigma_rel_sd = 0.0;  ///< RMS roughness sigma
+  double slope_rel_sd = 0.0;  ///< asperity slope m
+  double c1_rel_sd = 0.0;     ///< microhardness coefficient c1
+};
+
 /// One synthetic data set to generate.
 struct SyntheticFamily {
   DataSet specimen;  ///< name, title, materials, E, nu, rho, sigma, m, c1/c2 or H_mic, mu, notes
@@ -50,6 +61,10 @@ struct SyntheticFamily {
   std::vector<double> load_N;
   bool measure_compliance = false;  ///< compliance as well as contact radius
   ScatterModel scatter;
+  /// Inputs drawn per set (nullopt: the truth sees the stated inputs, all exact).
+  std::optional<InputDraws> drawn_inputs;
+  /// Appended to the output file's name: "synthetic-<truth><suffix>.h5".
+  std::string file_suffix;
 };
 
 /// The seed of one set's stream: splitmix64(master ^ fnv1a64(name)).
@@ -73,7 +88,7 @@ struct GeneratorOptions {
 };
 
 /// Generates every family; returns the sets grouped by output file name, which is
-/// "synthetic-<truth>.h5" (one file per source: one per truth model). Throws DataError naming the
+/// "synthetic-<truth><file_suffix>.h5" (one file per source: per truth model and input scheme). Throws DataError naming the
 /// family when its truth model is not among `options.truths`.
 std::map<std::string, std::vector<DataSet>> generate_synthetic_sets(
     const std::vector<SyntheticFamily>& families, const GeneratorOptions& options);
