@@ -59,6 +59,7 @@ ReportCommand::ReportCommand(CLI::App& app) {
   command_->add_flag("--force", force_, "replace an existing, non-empty output folder");
   add_lock_timeout_option(*command_);
   command_->add_flag("--no-speed", no_speed_, "skip the speed-against-error timing");
+  command_->add_flag("--no-uncertainty", no_uncertainty_, "skip u_input and u_num (the validation section then says they are unknown)");
 }
 
 int ReportCommand::run() const {
@@ -102,6 +103,7 @@ int ReportCommand::run() const {
   }
   request.generator = std::string("roughsphere ") + build_info::version();
   request.speed = !no_speed_;
+  request.uncertainties = !no_uncertainty_;
   const ProgressLine progress;
   request.progress = [&progress](const std::string& s) { progress.show("report: " + s); };
 

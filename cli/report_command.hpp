@@ -22,6 +22,7 @@ class ReportCommand {
   std::string out_;
   bool force_ = false;
   bool no_speed_ = false;
+  bool no_uncertainty_ = false;
   bool no_default_gates_file_ = false;
 };
 

@@ -186,6 +186,7 @@ Report build_report(const ReportRequest& request) {
 
   ValidationOptions vo;
   vo.coefficients = request.coefficients;
+  vo.uncertainties = request.uncertainties;
   vo.progress = [&](const std::string& s) { say(request, s); };
   ValidationRun run = run_validation(sets, vo);
   d.comparisons = std::move(run.comparisons);

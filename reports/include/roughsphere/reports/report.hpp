@@ -29,6 +29,8 @@ struct ReportRequest {
   AllowMissing allow_missing;                ///< `--allow-missing SET[/QUANTITY]`
   std::string generator = "roughsphere";
   bool speed = true;  ///< time the models for the speed-against-error table
+  /// Propagate the sets' input uncertainties and estimate the full model's u_num (validation section).
+  bool uncertainties = true;
   std::function<void(const std::string&)> progress;
 };
 
