@@ -122,17 +122,10 @@ GateTable read_gates_file(const std::string& path, const BaselineMargin& margin)
                  "max_rms must be a number, a fraction such as 0.095 for 9.5 % (not a string)");
     GateRow row;
     row.origin = path;
-    row.model = toml::find<std::string>(g, "model");
-    static const std::set<std::string> models{"hertz", "compact", "full", "gt"};
-    if (!models.count(row.model))
-      file_error(path, g.at("model"), "unknown model '" + row.model + "' (hertz, compact, full, gt)");
-    try {
-      row.quantity = quantity_from_string(toml::find<std::string>(g, "quantity"));
-    } catch (const std::invalid_argument& e) {
-      file_error(path, g.at("quantity"), e.what());
-    }
-    row.set = toml::find<std::string>(g, "set");
-    if (row.set.empty()) file_error(path, g.at("set"), "set must name a data set, all-measured, all-synthetic, all or *");
+    const GateTarget target = read_gate_target(g, path);
+    row.model = target.model;
+    row.quantity = target.quantity;
+    row.set = target.set;
     const toml::value& bound = g.at("max_rms");
     row.max_rms = number_of(bound);
     if (!(row.max_rms > 0.0 && row.max_rms < 10.0))

@@ -93,6 +93,22 @@ void add_or_replace(std::vector<ValidationGateRow>& rows, const ValidationGateRo
   rows.push_back(row);
 }
 
+GateTarget read_gate_target(const toml::value& g, const std::string& path) {
+  GateTarget t;
+  t.model = toml::find<std::string>(g, "model");
+  static const std::set<std::string> models{"hertz", "compact", "full", "gt"};
+  if (!models.count(t.model))
+    file_error(path, g.at("model"), "unknown model '" + t.model + "' (hertz, compact, full, gt)");
+  try {
+    t.quantity = quantity_from_string(toml::find<std::string>(g, "quantity"));
+  } catch (const std::invalid_argument& e) {
+    file_error(path, g.at("quantity"), e.what());
+  }
+  t.set = toml::find<std::string>(g, "set");
+  if (t.set.empty()) file_error(path, g.at("set"), "set must name a data set, all-measured, all-synthetic, all or *");
+  return t;
+}
+
 ValidationGateRow read_validation_gate(const toml::value& g, const std::string& path) {
   static const std::set<std::string> known{"kind", "model", "quantity", "set", "min_fraction_within"};
   for (const auto& [key, value] : g.as_table())
@@ -106,17 +122,10 @@ ValidationGateRow read_validation_gate(const toml::value& g, const std::string& 
   }
   ValidationGateRow row;
   row.origin = path;
-  row.model = toml::find<std::string>(g, "model");
-  static const std::set<std::string> models{"hertz", "compact", "full", "gt"};
-  if (!models.count(row.model))
-    file_error(path, g.at("model"), "unknown model '" + row.model + "' (hertz, compact, full, gt)");
-  try {
-    row.quantity = quantity_from_string(toml::find<std::string>(g, "quantity"));
-  } catch (const std::invalid_argument& e) {
-    file_error(path, g.at("quantity"), e.what());
-  }
-  row.set = toml::find<std::string>(g, "set");
-  if (row.set.empty()) file_error(path, g.at("set"), "set must name a data set, all-measured, all-synthetic, all or *");
+  const GateTarget target = read_gate_target(g, path);
+  row.model = target.model;
+  row.quantity = target.quantity;
+  row.set = target.set;
   if (g.contains("min_fraction_within")) {
     const toml::value& f = g.at("min_fraction_within");
     if (!f.is_floating() && !f.is_integer())

@@ -180,7 +180,7 @@ TEST_CASE("killing report --force leaves the earlier report complete") {
   const fs::path saved = fresh_dir("kill-report-earlier");
   const fs::path out = dir / "report";
   const std::vector<std::string> files{"index.html", "summary.json", "summary.md", "gates.junit.xml",
-                                       "envelope.csv", "predictions.csv"};
+                                       "envelope.csv", "predictions.csv", "validation.csv"};
   REQUIRE(run_cli("report --no-speed --out " + (saved / "report").string()).exit_code == 0);
   // Mark the earlier report so that it can be told from a new one.
   std::ofstream(saved / "report" / "summary.md", std::ios::app) << "\nearlier report\n";

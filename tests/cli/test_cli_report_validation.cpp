@@ -35,7 +35,9 @@ TEST_CASE("report: a validation gate fails on an established model error and pas
       ++validation_gates;
       CHECK(g["passed"] == (g["model"] == "full"));
     }
-  CHECK(validation_gates == 2);
+  // The two above (the file's full radius row replaces the shipped one) and the shipped
+  // gates.toml's full compliance row.
+  CHECK(validation_gates == 3);
   bool seen_set = false;
   for (const auto& v : summary["validation"]) {
     CHECK(v.contains("u_val_rel"));
