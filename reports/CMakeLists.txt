@@ -10,6 +10,7 @@ add_library(roughsphere_reports
   src/envelope.cpp
   src/validation_run.cpp
   src/physics_figures.cpp
+  src/paper_claims.cpp
   src/report.cpp
   src/validation_section.cpp
   src/validation_gates.cpp

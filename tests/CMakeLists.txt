@@ -36,7 +36,7 @@ roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/test_cli_extend
 add_dependencies(test_cli roughsphere)
 roughsphere_add_test(test_cli_uncertainty SOURCES cli/test_cli_uncertainty.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_uncertainty roughsphere)
-roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp reports/test_validation_section.cpp reports/test_validation_gates.cpp LIBS roughsphere::reports)
+roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp reports/test_paper_claims.cpp reports/test_validation_section.cpp reports/test_validation_gates.cpp LIBS roughsphere::reports)
 # The validation layer (issue 14): data set -> contacts -> per-point comparison -> V&V 20 statistics.
 roughsphere_add_test(test_validation
   SOURCES validation/test_set_contact.cpp validation/test_validation_statistics.cpp
@@ -119,9 +119,15 @@ endif()
 add_subdirectory(fuzz)
 
 # CLI options that no other test would notice being ignored (issue 18), and the README's example.
-roughsphere_add_test(test_cli_options SOURCES cli/test_cli_options.cpp cli/run_cli.cpp
+roughsphere_add_test(test_cli_options SOURCES cli/test_cli_options.cpp cli/test_cli_option_effects.cpp cli/run_cli.cpp
   LIBS nlohmann_json::nlohmann_json roughsphere::datasets)
 add_dependencies(test_cli_options roughsphere)
+# Every option of every subcommand is named by some test (scripts/option_audit.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME option_audit
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/option_audit.py $<TARGET_FILE:roughsphere> ${PROJECT_SOURCE_DIR})
+endif()
 
 # --- the installed package and the consumer project (issue 17) ---
 # Not in sanitizer builds: the installed package is the plain build's (a consumer would need the

@@ -96,9 +96,9 @@ void add_or_replace(std::vector<ValidationGateRow>& rows, const ValidationGateRo
 GateTarget read_gate_target(const toml::value& g, const std::string& path) {
   GateTarget t;
   t.model = toml::find<std::string>(g, "model");
-  static const std::set<std::string> models{"hertz", "compact", "full", "gt"};
+  static const std::set<std::string> models{"hertz", "compact", "extended", "full", "gt"};
   if (!models.count(t.model))
-    file_error(path, g.at("model"), "unknown model '" + t.model + "' (hertz, compact, full, gt)");
+    file_error(path, g.at("model"), "unknown model '" + t.model + "' (hertz, compact, extended, full, gt)");
   try {
     t.quantity = quantity_from_string(toml::find<std::string>(g, "quantity"));
   } catch (const std::invalid_argument& e) {

@@ -60,7 +60,7 @@ TEST_CASE("compare_set: models by what the set gives; S, D and E per point") {
   s.c1_Pa = 6.27e9;
   s.c2 = -0.23;
   s.mu = 4.0;
-  CHECK(models_for(s) == std::vector<std::string>{"hertz", "compact", "full", "gt"});
+  CHECK(models_for(s) == std::vector<std::string>{"hertz", "compact", "extended", "full", "gt"});
 }
 
 TEST_CASE("compare_set: u_input of the compact model is the first-order propagation of sigma's") {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "roughsphere/model/extended.hpp"
 #include "roughsphere/model/grid_convergence.hpp"
 #include "roughsphere/model/hertz.hpp"
 #include "roughsphere/model/invalid_input.hpp"
@@ -22,11 +23,14 @@ struct Prediction {
   std::optional<double> u_num_a_L_m, u_num_kappa_m;
 };
 
-uncertainty::Model model_enum(const std::string& name) {
+/// The propagation's model; nullopt for the extended model, which it does not cover (its u_input
+/// is then unknown: nothing is invented).
+std::optional<uncertainty::Model> model_enum(const std::string& name) {
   if (name == "hertz") return uncertainty::Model::hertz;
   if (name == "compact") return uncertainty::Model::compact;
   if (name == "full") return uncertainty::Model::full;
-  return uncertainty::Model::gt;
+  if (name == "gt") return uncertainty::Model::gt;
+  return std::nullopt;
 }
 
 Prediction closed_form(bool usable, double a_L_m, double kappa_m) {
@@ -59,6 +63,14 @@ Prediction predict(const datasets::DataSet& set, const std::string& model, const
     const CompactResult r = compact_model(c, compact);
     return closed_form(r.report.usable(), r.a_L_m, r.kappa_m);
   }
+  if (model == "extended") {
+    try {
+      const ExtendedResult r = extended_model(c, *hardness_of(set));
+      return closed_form(r.report.usable(), r.a_L_m, r.kappa_m);
+    } catch (const InvalidInput&) {
+      return Prediction{};  // outside the inputs it takes (e.g. c1/E'): not solved, as full's failures
+    }
+  }
   if (model == "full") {
     const MicrohardnessParameters hardness = *hardness_of(set);
     const FullModelResult r = solve_plastic(c, hardness, o.full);
@@ -80,7 +92,9 @@ struct InputPropagation {
 InputPropagation propagate_inputs(const datasets::DataSet& set, const std::string& model, double load_N,
                                   const Options& o) {
   InputPropagation out;
-  std::optional<uncertainty::Problem> problem = input_problem(set, model_enum(model), load_N);
+  const std::optional<uncertainty::Model> m = model_enum(model);
+  if (!m) return out;
+  std::optional<uncertainty::Problem> problem = input_problem(set, *m, load_N);
   if (!problem) return out;
   const bool exact = std::all_of(problem->inputs.begin(), problem->inputs.end(),
                                  [](const uncertainty::Input& in) { return in.u == 0.0; });
@@ -118,7 +132,10 @@ double PointComparison::u_val_m() const {
 
 std::vector<std::string> models_for(const datasets::DataSet& set) {
   std::vector<std::string> models{"hertz", "compact"};
-  if (hardness_of(set)) models.emplace_back("full");
+  if (hardness_of(set)) {
+    models.emplace_back("extended");  // docs/extended-model.md: the plastic law's hardness, as full
+    models.emplace_back("full");
+  }
   if (set.mu) models.emplace_back("gt");
   return models;
 }
@@ -132,7 +149,7 @@ std::vector<ModelComparison> compare_set(const datasets::DataSet& set, const Opt
       c->set = set.name;
       c->model = model;
       c->synthetic = set.synthetic;
-      c->unknown_inputs = unknown_input_keys(set, model_enum(model));
+      if (const auto m = model_enum(model)) c->unknown_inputs = unknown_input_keys(set, *m);
     }
     radius.quantity = Quantity::contact_radius;
     compliance.quantity = Quantity::compliance;

@@ -61,7 +61,7 @@ struct PointComparison {
 /// One model against one measured quantity of one set.
 struct ModelComparison {
   std::string set;
-  std::string model;  ///< hertz | compact | full | gt
+  std::string model;  ///< hertz | compact | extended | full | gt
   Quantity quantity = Quantity::contact_radius;
   bool synthetic = false;
   /// The inputs whose uncertainty the set does not state (u_input unknown when not empty).
@@ -69,8 +69,9 @@ struct ModelComparison {
   std::vector<PointComparison> points;
 };
 
-/// The models a set is run through, in this order: hertz, compact, full (when the set gives a
-/// microhardness), gt (when it gives mu).
+/// The models a set is run through, in this order: hertz, compact, extended and full (when the set
+/// gives a microhardness), gt (when it gives mu). The extended model's u_input is unknown (the
+/// propagation does not cover it); its u_num is 0 (a closed form).
 std::vector<std::string> models_for(const datasets::DataSet& set);
 
 /// Every model of models_for() against every quantity the set measures (radius first), point by
