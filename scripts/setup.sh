@@ -24,6 +24,7 @@ packages=(
   python3-numpy        # python/: array inputs and results of the Python module
   python3-pytest       # tests/python: the Python module's test suite (run by CTest)
   python3-matplotlib   # examples/python/compare_models.py, run by tests/python
+  hyperfine            # bench/startup.sh: start-up time of a fresh roughsphere process (issue 16)
 )
 
 missing=()
