@@ -29,6 +29,11 @@ target_link_libraries(roughsphere_cli_lib
   PRIVATE roughsphere_warnings)
 # `roughsphere datasets`: the store, the default data folder and the version stamped on generated sets.
 target_link_libraries(roughsphere_cli_lib PUBLIC roughsphere::datasets roughsphere::reports roughsphere::scenes)
+# `roughsphere solve --batch`: a table of contacts (issue 16). Outside the unity batches, so that
+# they keep their files (a file added to them moves others between batches).
+target_sources(roughsphere_cli_lib PRIVATE solve_batch_command.cpp)
+set_source_files_properties(solve_batch_command.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+target_link_libraries(roughsphere_cli_lib PUBLIC roughsphere::batch)
 
 add_executable(roughsphere main.cpp)
 target_link_libraries(roughsphere PRIVATE roughsphere_cli_lib roughsphere_warnings)

@@ -35,9 +35,11 @@ SolveCommand::SolveCommand(CLI::App& app) {
                        "--out) instead of the paper's");
   command_->add_flag("--json", json_, "print one JSON object (the CLI contract)");
   uncertainty_.register_on(*command_);
+  batch_.register_on(*command_);
 }
 
 int SolveCommand::run() const {
+  if (batch_.requested()) return batch_.run(*command_, contact_, full_, model_, json_);
   full_.check_used_by(model_);
   uncertainty_.check();
   const ContactParameters contact = contact_.build();

@@ -6,6 +6,7 @@
 
 #include "contact_options.hpp"
 #include "full_model_options.hpp"
+#include "solve_batch_command.hpp"
 #include "uncertainty_options.hpp"
 
 namespace roughsphere::cli {
@@ -25,6 +26,7 @@ class SolveCommand {
   std::string radius_correlation_ = "eq18";
   std::optional<std::string> coefficients_file_;  ///< from `roughsphere fit --out`
   bool json_ = false;
+  SolveBatchOptions batch_;  ///< --batch FILE: a table of contacts (solve_batch_command.hpp)
 };
 
 }  // namespace roughsphere::cli

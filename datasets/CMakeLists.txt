@@ -11,6 +11,7 @@ add_library(roughsphere_datasets
   src/data_error.cpp
   src/dataset.cpp
   src/atomic_file.cpp
+  src/streamed_file.cpp
   src/write_lock.cpp
   src/temporaries.cpp
   src/hdf5_io.cpp

@@ -36,6 +36,9 @@ roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/test_cli_extend
 add_dependencies(test_cli roughsphere)
 roughsphere_add_test(test_cli_uncertainty SOURCES cli/test_cli_uncertainty.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_uncertainty roughsphere)
+# `solve --batch` (issue 16): a table of contacts.
+roughsphere_add_test(test_cli_batch SOURCES cli/test_cli_batch.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_batch roughsphere)
 roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp LIBS roughsphere::reports)
 
 # The full numerical model (issue 3).

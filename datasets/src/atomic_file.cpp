@@ -1,4 +1,5 @@
 #include "roughsphere/datasets/atomic_file.hpp"
+#include "roughsphere/datasets/streamed_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -126,24 +127,9 @@ void write_atomically(const fs::path& path, Overwrite overwrite,
 }
 
 void write_bytes_to(const fs::path& file, const std::string& bytes, const std::string& target) {
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0666);
-  if (fd < 0) throw DataError(target, 0, std::string("cannot write: ") + std::strerror(errno));
-  const char* p = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      throw DataError(target, 0, std::string("cannot write: ") + std::strerror(err) +
-                                     " (nothing replaced)");
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  if (::close(fd) != 0 && errno != EINTR)
-    throw DataError(target, 0, std::string("cannot write: ") + std::strerror(errno) + " (nothing replaced)");
+  StreamedFile out(file, target);
+  out.write(bytes);
+  out.close();
 }
 
 void write_text_file(const fs::path& path, const std::string& text, Overwrite overwrite) {
