@@ -23,6 +23,7 @@ add_library(roughsphere_model
   src/asperity_law.cpp
   src/cmy_plastic_law.cpp
   src/normal_moments.cpp
+  src/normal_moment_quadrature.cpp
   src/greenwood_williamson_law.cpp
   src/full_model.cpp
   src/sweep.cpp
@@ -36,3 +37,10 @@ target_include_directories(roughsphere_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(roughsphere_model PUBLIC Eigen3::Eigen Threads::Threads roughsphere::parameter_ranges PRIVATE roughsphere_warnings)
 target_compile_features(roughsphere_model PUBLIC cxx_std_17)
 roughsphere_install_component(model TARGETS roughsphere_model COMPONENTS parameter_ranges PACKAGES "Eigen3 3.4 NO_MODULE" Threads)
+
+# The generator of model/src/normal_moment_3_2_table.inc (scripts/generate_normal_moment_table.sh):
+# built only on demand, from the quadrature alone (the library needs the table it writes).
+add_executable(print_normal_moment_table EXCLUDE_FROM_ALL tools/print_normal_moment_table.cpp
+               src/normal_moment_quadrature.cpp)
+target_include_directories(print_normal_moment_table PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(print_normal_moment_table PRIVATE roughsphere_warnings)

@@ -45,6 +45,7 @@ roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_ht
 roughsphere_add_test(test_full_model
   SOURCES model/test_full_influence.cpp model/test_full_laws.cpp model/test_full_solver.cpp
           model/test_full_hard_cases.cpp model/test_full_sweep.cpp model/test_full_paper_claims.cpp
+          model/test_normal_moment_table.cpp
   LIBS roughsphere::model)
 # The extended compact model (issue 15).
 roughsphere_add_test(test_extended_model SOURCES model/test_extended.cpp LIBS roughsphere::model)
