@@ -11,7 +11,7 @@ struct NormalMoment {
 };
 
 /// F_{3/2}(h) and its derivative for any h, fast (tens of ns): a quintic Hermite table of
-/// F e^{h^2/2} on -8 <= h <= 37 (step 1/32, built once from quadrature; relative error about
+/// F e^{h^2/2} on -8 <= h <= 37 (step 1/32, shipped from quadrature: normal_moment_table.hpp; relative error about
 /// 1e-11), the asymptotic series E[(X + |h|)^{3/2}] below -8, and 0 above 37 (F < 1e-297).
 NormalMoment normal_moment_3_2(double h);
 
