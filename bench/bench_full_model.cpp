@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "roughsphere/model/full_model.hpp"
+#include "roughsphere/model/influence_operator.hpp"
 #include "roughsphere/model/reference_case.hpp"
 #include "roughsphere/model/sweep.hpp"
 
@@ -42,6 +43,18 @@ void BM_GreenwoodTrippMidCase(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GreenwoodTrippMidCase)->Arg(4)->Arg(17)->Unit(benchmark::kMicrosecond);
+
+// What the first full or GT solve in a process pays on top of a warm one: building the
+// influence operator of its grid (the mid case's 53 nodes; the grid's shape depends on alpha).
+void BM_BuildInfluenceOperator(benchmark::State& state) {
+  RadialGridSpec spec;
+  spec.intervals = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const InfluenceOperator op = build_influence_operator(spec);
+    benchmark::DoNotOptimize(op.G.data());
+  }
+}
+BENCHMARK(BM_BuildInfluenceOperator)->Arg(52)->Unit(benchmark::kMillisecond);
 
 // 25 alpha x 10 tau x 5 c2 x 8 c1/E' = 10,000 cases, all physical in the 25 mm frame.
 std::vector<SweepCase> ten_thousand_cases() {

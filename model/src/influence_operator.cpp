@@ -48,18 +48,15 @@ void add_subpanel(double x, double a, double b, double c, double d, double& lo, 
     if (x == d) return to_d;
     return std::abs(x - t);
   };
-  const auto r_lo = integrate_tanh_sinh(
+  // Both hat functions on the same nodes: one elliptic kernel evaluation serves the two.
+  const QuadraturePair r = integrate_tanh_sinh_pair(
       [&](double t, double from_c, double to_d) {
-        return kernel(x, t, dist(t, from_c, to_d)) * (to_d + (b - d)) / h;
+        const double k = kernel(x, t, dist(t, from_c, to_d));
+        return QuadraturePair{k * (to_d + (b - d)) / h, k * (from_c + (c - a)) / h};
       },
       c, d, 1e-13, 12);
-  const auto r_hi = integrate_tanh_sinh(
-      [&](double t, double from_c, double to_d) {
-        return kernel(x, t, dist(t, from_c, to_d)) * (from_c + (c - a)) / h;
-      },
-      c, d, 1e-13, 12);
-  lo += r_lo.value;
-  hi += r_hi.value;
+  lo += r.first;
+  hi += r.second;
 }
 
 void add_panel(double x, double a, double b, double& lo, double& hi) {
