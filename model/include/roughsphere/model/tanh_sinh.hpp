@@ -56,30 +56,12 @@ inline const TanhSinhNode* tanh_sinh_node_table() {
   return table.data();
 }
 
-inline bool tanh_sinh_close(double next, double estimate, double rel_tol, int level, double& error) {
-  error = std::abs(next - estimate);
-  return error <= rel_tol * std::abs(next) || (next == 0.0 && level > 2);
-}
-inline bool tanh_sinh_close(const QuadraturePair& next, const QuadraturePair& estimate, double rel_tol,
-                            int level, double& error) {
-  double e2 = 0.0;
-  const bool both = tanh_sinh_close(next.first, estimate.first, rel_tol, level, error) &
-                    tanh_sinh_close(next.second, estimate.second, rel_tol, level, e2);
-  error = std::max(error, e2);
-  return both;
-}
-
-/// The quadrature for a value type V (double, QuadraturePair): the levels stop when every
-/// component meets rel_tol.
-template <class V, class F>
-V tanh_sinh_levels(const F& f, double a, double b, double rel_tol, int max_level, double& error,
-                   int& evaluations, bool& converged) {
+/// The levels of the quadrature for a value type V (double, QuadraturePair) on b > a: after
+/// each level, accept(estimate, level) says whether to stop (level 0 is the first estimate).
+template <class V, class F, class Accept>
+void tanh_sinh_levels(const F& f, double a, double b, int max_level, int& evaluations, const Accept& accept) {
   const double half = 0.5 * (b - a);
   const double centre = 0.5 * (a + b);
-  if (!(half > 0.0)) {
-    converged = true;
-    return V{};
-  }
   // One node pair at +-t: abscissas centre +- half * tanh(u), u = (pi/2) sinh t. The distance to
   // the nearer end is half * (1 - tanh u) = 2 half / (exp(2u) + 1), formed without cancellation.
   auto pair_at = [&](const TanhSinhNode& node) {
@@ -101,23 +83,31 @@ V tanh_sinh_levels(const F& f, double a, double b, double rel_tol, int max_level
     sum += pair_sum(t, 0);
     evaluations += 2;
   }
-  V estimate = (half * h) * sum;
+  if (accept((half * h) * sum, 0)) return;
   for (int level = 1; level <= max_level; ++level) {
     h *= 0.5;
     for (double t = h; t <= tanh_sinh_t_max; t += 2.0 * h) {  // the new (odd) nodes only
       sum += pair_sum(t, level);
       evaluations += 2;
     }
-    const V next = (half * h) * sum;
-    const bool close = tanh_sinh_close(next, estimate, rel_tol, level, error);
-    estimate = next;
-    if (close) {
-      converged = true;
-      break;
-    }
+    if (accept((half * h) * sum, level)) return;
   }
-  return estimate;
 }
+
+/// One component's stopping rule: two successive levels agree to rel_tol (relative to the value,
+/// or absolutely if the value is 0). Returns true once converged.
+struct TanhSinhComponent {
+  double estimate = 0.0, error = 0.0;
+  bool converged = false;
+  bool take(double next, int level, double rel_tol) {
+    if (level > 0) {
+      error = std::abs(next - estimate);
+      converged = error <= rel_tol * std::abs(next) || (next == 0.0 && level > 2);
+    }
+    estimate = next;
+    return converged;
+  }
+};
 
 }  // namespace detail
 
@@ -127,19 +117,34 @@ template <class F>
 QuadratureResult integrate_tanh_sinh(const F& f, double a, double b, double rel_tol = 1e-13,
                                      int max_level = 10) {
   QuadratureResult out;
-  out.value = detail::tanh_sinh_levels<double>(f, a, b, rel_tol, max_level, out.error_estimate,
-                                               out.evaluations, out.converged);
+  if (!(0.5 * (b - a) > 0.0)) {
+    out.converged = true;
+    return out;
+  }
+  detail::TanhSinhComponent c;
+  detail::tanh_sinh_levels<double>(f, a, b, max_level, out.evaluations,
+                                   [&](double next, int level) { return c.take(next, level, rel_tol); });
+  out.value = c.estimate;
+  out.error_estimate = c.error;
+  out.converged = c.converged;
   return out;
 }
 
-/// f(x, x - a, b - x) -> QuadraturePair: both integrals on the same nodes, to rel_tol each.
+/// f(x, x - a, b - x) -> QuadraturePair: both integrals on the same nodes. Each component stops
+/// at the level where it alone would (so each equals integrate_tanh_sinh of that component, bit
+/// for bit); the pass ends when both have.
 template <class F>
 QuadraturePair integrate_tanh_sinh_pair(const F& f, double a, double b, double rel_tol = 1e-13,
                                         int max_level = 10) {
-  double error = 0.0;
+  if (!(0.5 * (b - a) > 0.0)) return {};
+  detail::TanhSinhComponent first, second;
   int evaluations = 0;
-  bool converged = false;
-  return detail::tanh_sinh_levels<QuadraturePair>(f, a, b, rel_tol, max_level, error, evaluations, converged);
+  detail::tanh_sinh_levels<QuadraturePair>(f, a, b, max_level, evaluations, [&](const QuadraturePair& next, int level) {
+    const bool done_first = first.converged || first.take(next.first, level, rel_tol);
+    const bool done_second = second.converged || second.take(next.second, level, rel_tol);
+    return done_first && done_second;
+  });
+  return {first.estimate, second.estimate};
 }
 
 }  // namespace roughsphere
