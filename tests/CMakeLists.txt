@@ -36,6 +36,9 @@ roughsphere_add_test(test_cli SOURCES cli/test_cli_solve.cpp cli/test_cli_extend
 add_dependencies(test_cli roughsphere)
 roughsphere_add_test(test_cli_uncertainty SOURCES cli/test_cli_uncertainty.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_uncertainty roughsphere)
+# `solve --batch` (issue 16): a table of contacts.
+roughsphere_add_test(test_cli_batch SOURCES cli/test_cli_batch.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_batch roughsphere)
 roughsphere_add_test(test_reports SOURCES reports/test_gates.cpp reports/test_html.cpp reports/test_paper_claims.cpp reports/test_validation_section.cpp reports/test_validation_gates.cpp LIBS roughsphere::reports)
 # The validation layer (issue 14): data set -> contacts -> per-point comparison -> V&V 20 statistics.
 roughsphere_add_test(test_validation
@@ -47,6 +50,7 @@ roughsphere_add_test(test_validation
 roughsphere_add_test(test_full_model
   SOURCES model/test_full_influence.cpp model/test_full_laws.cpp model/test_full_solver.cpp
           model/test_full_hard_cases.cpp model/test_full_sweep.cpp model/test_full_paper_claims.cpp
+          model/test_normal_moment_table.cpp
   LIBS roughsphere::model)
 # The extended compact model (issue 15).
 roughsphere_add_test(test_extended_model SOURCES model/test_extended.cpp LIBS roughsphere::model)
