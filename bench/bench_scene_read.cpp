@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "roughsphere/model/input_limits.hpp"
 #include "roughsphere/scenes/materials.hpp"
 #include "roughsphere/scenes/scene.hpp"
 #include "roughsphere/scenes/shipped_files.hpp"
@@ -33,6 +34,9 @@ std::string scene_file(std::size_t contacts) {
 void BM_read_scene(benchmark::State& state) {
   const auto contacts = static_cast<std::size_t>(state.range(0));
   const std::string path = scene_file(contacts);
+  // 10^5 contacts of 2 loads are 2 10^5 cases, over the default --max-contacts (10^5): reading is
+  // what is timed, so the limit is raised as a user would with the flag.
+  roughsphere::limits::set_value(roughsphere::limits::Kind::contacts, 2 * contacts);
   const MaterialTable materials =
       read_material_table(std::string(shipped_scenes_dir()) + "/materials.toml");
   for (auto _ : state) {

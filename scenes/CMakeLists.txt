@@ -2,6 +2,8 @@
 # bound (the envelope data, envelope.json beside this file) meets its tolerance.
 add_library(roughsphere_scenes STATIC
   src/toml_reader.cpp
+  src/toml_document.cpp
+  src/toml_subset.cpp
   src/materials.cpp
   src/outputs.cpp
   src/scene.cpp

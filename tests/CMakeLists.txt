@@ -86,6 +86,7 @@ add_dependencies(test_cli_shipped_data roughsphere)
 roughsphere_add_test(test_scenes
   SOURCES scenes/test_scene_parsing.cpp scenes/test_model_selector.cpp scenes/test_outputs_computed.cpp
           scenes/test_automatic_accuracy.cpp scenes/test_run_scene.cpp
+          scenes/test_toml_subset.cpp
   LIBS roughsphere::scenes)
 roughsphere_add_test(test_cli_scene SOURCES cli/test_cli_scene.cpp cli/run_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_scene roughsphere)

@@ -16,13 +16,14 @@ std::string MaterialTable::names() const {
 }
 
 MaterialTable read_material_table(const std::string& path) {
-  const toml::value root = parse_toml_file(path);
+  const TomlDocument doc = parse_toml_file(path);
+  const toml::value& root = doc.root;
   MaterialTable table;
   table.file = path;
   for (const auto& [name, value] : root.as_table()) {
     if (!value.is_table())
-      throw SceneError(path, value.location().line(), name, "expected a [" + name + "] table of material properties");
-    const TableReader r(value, path, name);
+      throw SceneError(path, doc.line_of(value), name, "expected a [" + name + "] table of material properties");
+    const TableReader r(value, doc, path, name);
     r.allow_only({"description", "E", "nu", "elastic_source", "c1", "c2", "microhardness_source", "illustrative"});
     Material m;
     m.name = name;

@@ -56,7 +56,7 @@ Body read_body(const TableReader& r, const std::string& key, const MaterialTable
       r.fail(key, v, "unknown material '" + v.as_string().str + "' (in " + materials.file + ": " + materials.names() + ")");
     b.elastic = b.entry->elastic;
   } else if (v.is_table()) {
-    const TableReader m(v, r.file(), r.key_path(key));
+    const TableReader m(v, r.doc(), r.file(), r.key_path(key));
     m.allow_only({"E", "nu"});
     b.elastic.E_Pa = m.quantity("E", Dimension::pressure);
     b.elastic.nu = m.number("nu");
@@ -82,7 +82,7 @@ std::vector<double> read_loads(const TableReader& r) {
   } else {
     const toml::value& v = r.at("load_sweep");
     if (!v.is_table()) r.fail("load_sweep", v, "expected { from = \"1N\", to = \"1kN\", count = N }");
-    const TableReader s(v, r.file(), r.key_path("load_sweep"));
+    const TableReader s(v, r.doc(), r.file(), r.key_path("load_sweep"));
     s.allow_only({"from", "to", "count"});
     const double from = s.quantity("from", Dimension::force), to = s.quantity("to", Dimension::force);
     const toml::value& cv = s.at("count");
@@ -115,13 +115,13 @@ std::string scene_key_for(const std::string& parameter) {
 
 SceneContact read_contact(const toml::value& v, std::size_t index, const std::string& file,
                           const MaterialTable& materials, double global_tol, bool has_global_tol,
-                          const OutputSet& global_outputs, LineCounter& lines) {
-  const TableReader r(v, file, "contact[" + std::to_string(index) + "]");
+                          const OutputSet& global_outputs, const TomlDocument& doc) {
+  const TableReader r(v, doc, file, "contact[" + std::to_string(index) + "]");
   r.allow_only({"name", "sphere", "flat", "radius", "flat_radius", "sphere_roughness", "flat_roughness",
                 "sphere_slope", "flat_slope", "microhardness", "load", "loads", "load_sweep", "tolerance",
                 "outputs"});
   SceneContact c;
-  c.line = lines.line_of(v);
+  c.line = r.line();
   c.name = r.has("name") ? r.string("name") : "contact " + std::to_string(index);
   const Body sphere = read_body(r, "sphere", materials), flat = read_body(r, "flat", materials);
   c.sphere_material = sphere.entry ? sphere.entry->name : "(by value)";
@@ -158,7 +158,7 @@ SceneContact read_contact(const toml::value& v, std::size_t index, const std::st
   if (r.has("microhardness")) {
     const toml::value& hv = r.at("microhardness");
     if (!hv.is_table()) r.fail("microhardness", hv, "expected { c1 = \"6.27GPa\", c2 = -0.23 }");
-    const TableReader h(hv, file, r.key_path("microhardness"));
+    const TableReader h(hv, r.doc(), file, r.key_path("microhardness"));
     h.allow_only({"c1", "c2"});
     c.hardness = {h.quantity("c1", Dimension::pressure), h.number("c2")};
     if (!(c.hardness.c1_Pa > 0.0)) h.fail("c1", h.at("c1"), "must be > 0 Pa");
@@ -213,8 +213,8 @@ SceneContact read_contact(const toml::value& v, std::size_t index, const std::st
 }  // namespace
 
 Scene read_scene(const std::string& path, const MaterialTable& materials) {
-  const toml::value root = parse_toml_file(path);
-  const TableReader r(root, path, "");
+  const TomlDocument doc = parse_toml_file(path);
+  const TableReader r(doc.root, doc, path, "");
   r.allow_only({"description", "tolerance", "outputs", "contact"});
   const bool has_tol = r.has("tolerance");
   const double tol = has_tol ? read_tolerance(r) : 0.0;
@@ -228,10 +228,9 @@ Scene read_scene(const std::string& path, const MaterialTable& materials) {
   Scene s;
   s.file = path;
   std::size_t i = 0;
-  LineCounter lines;  // the contacts come in file order: their lines in one pass
   for (const toml::value& c : cv.as_array()) {
     if (!c.is_table()) r.fail("contact", c, "expected [[contact]] tables");
-    s.contacts.push_back(read_contact(c, i++, path, materials, tol, has_tol, outputs, lines));
+    s.contacts.push_back(read_contact(c, i++, path, materials, tol, has_tol, outputs, doc));
   }
   if (s.contacts.empty()) r.fail("contact", cv, "no contacts");
   limits::require_within(limits::Kind::contacts, s.cases(),

@@ -1,22 +1,21 @@
 #include "roughsphere/scenes/toml_reader.hpp"
 
-#include <algorithm>
 #include <cstring>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "roughsphere/datasets/toml_text.hpp"
 #include "roughsphere/datasets/input_file.hpp"
 #include "roughsphere/datasets/data_error.hpp"
+#include "roughsphere/scenes/toml_subset.hpp"
 
 namespace roughsphere::scenes {
 
-TableReader::TableReader(const toml::value& table, std::string file, std::string prefix)
-    : table_(table), file_(std::move(file)), prefix_(std::move(prefix)) {
+TableReader::TableReader(const toml::value& table, const TomlDocument& doc, std::string file, std::string prefix)
+    : table_(table), doc_(doc), file_(std::move(file)), prefix_(std::move(prefix)) {
   if (!table_.is_table()) fail_here("", "expected a table");
 }
 
@@ -126,30 +125,16 @@ bool TableReader::boolean(const std::string& key) const {
   return v.as_boolean();
 }
 
-std::size_t LineCounter::line_of(const toml::value& v) {
-  const auto* region = dynamic_cast<const toml::detail::region*>(toml::detail::get_region(v));
-  if (region == nullptr || region->begin() == region->end()) return v.location().line();
-  const char* source = &*region->begin();
-  const auto offset = static_cast<std::size_t>(region->first() - region->begin());
-  if (source != source_ || offset < offset_) {
-    source_ = source;
-    offset_ = 0;
-    line_ = 1;
-  }
-  line_ += static_cast<std::size_t>(std::count(source + offset_, source + offset, '\n'));
-  offset_ = offset;
-  return line_;
-}
-
-toml::value parse_toml_file(const std::string& path) {
+TomlDocument parse_toml_file(const std::string& path) {
   std::string text;
   try {
     text = datasets::read_input_file(path);
   } catch (const datasets::DataError& e) {
     throw SceneError(path, 0, "(file)", e.detail());
   }
+  if (auto doc = parse_toml_subset(text)) return std::move(*doc);
   try {
-    return datasets::parse_toml_text(text, path);
+    return index_toml11_lines(datasets::parse_toml_text(text, path), text);
   } catch (const datasets::TomlTextError& e) {
     const bool syntax = e.kind() != datasets::TomlTextError::Kind::other;
     throw SceneError(path, e.line(), syntax ? "(syntax)" : "(file)", e.what());

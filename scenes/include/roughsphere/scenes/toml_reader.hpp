@@ -9,14 +9,15 @@
 #include <vector>
 
 #include "roughsphere/scenes/scene_error.hpp"
+#include "roughsphere/scenes/toml_document.hpp"
 #include "roughsphere/units/units.hpp"
 
 namespace roughsphere::scenes {
 
 class TableReader {
  public:
-  /// `table` must be a TOML table; `prefix` is its dotted path ("contact[2]", "" for the root).
-  TableReader(const toml::value& table, std::string file, std::string prefix);
+  /// `table` must be a TOML table of `doc`; `prefix` is its dotted path ("contact[2]", "" for the root).
+  TableReader(const toml::value& table, const TomlDocument& doc, std::string file, std::string prefix);
 
   /// Throws on the first key not in `known`, listing the known ones.
   void allow_only(std::initializer_list<const char*> known) const;
@@ -35,35 +36,24 @@ class TableReader {
   std::string string(const std::string& key) const;
   bool boolean(const std::string& key) const;
 
-  std::size_t line_of(const toml::value& v) const { return v.location().line(); }
+  std::size_t line_of(const toml::value& v) const { return doc_.line_of(v); }
   std::size_t line() const { return line_of(table_); }
   std::string key_path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
   [[noreturn]] void fail(const std::string& key, const toml::value& where, const std::string& message) const;
   [[noreturn]] void fail_here(const std::string& key, const std::string& message) const;
   const std::string& file() const { return file_; }
   const toml::value& table() const { return table_; }
+  const TomlDocument& doc() const { return doc_; }
 
  private:
   const toml::value& table_;
+  const TomlDocument& doc_;
   std::string file_;
   std::string prefix_;
 };
 
-/// Line numbers of values met in file order, found in one pass: each lookup counts only the
-/// newlines between the previous value and this one. toml11 3.7.1's location().line() counts
-/// from the start of the file on every call, which made reading a scene of n contacts O(n^2)
-/// (10^5 contacts took over 120 s). A value before the previous one is counted from the start.
-class LineCounter {
- public:
-  std::size_t line_of(const toml::value& v);
-
- private:
-  const char* source_ = nullptr;
-  std::size_t offset_ = 0;
-  std::size_t line_ = 1;
-};
-
-/// Parses a TOML file; a syntax error becomes a SceneError with the file and line.
-toml::value parse_toml_file(const std::string& path);
+/// Parses a TOML file: with the subset reader (toml_subset.hpp) when it can, else with toml11. A
+/// syntax error becomes a SceneError with the file and line.
+TomlDocument parse_toml_file(const std::string& path);
 
 }  // namespace roughsphere::scenes
