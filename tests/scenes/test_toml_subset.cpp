@@ -188,3 +188,31 @@ TEST_CASE("toml subset: the shipped files and a scene of 10^4 contacts read as t
             (i % 2 ? "loads = [\"10N\", \"100N\"]\n" : "load_sweep = { from = \"1N\", to = \"1kN\", count = 7 }\n");
   subset_same_as_toml11(text);
 }
+
+TEST_CASE("toml subset: a scene outside the subset is read by toml11, with the right lines") {
+  // 'literal' strings are TOML but not in the subset: the whole file goes to toml11, whose lines
+  // are indexed from its regions. Lines by construction: the second [[contact]] header is line 12,
+  // and its missing load is reported at the table's line.
+  const std::string text =
+      "tolerance = 0.05\noutputs = ['a_L']\n"
+      "[[contact]]\nsphere = 'bearing_steel'\nflat = \"AISI_304\"\nradius = \"5mm\"\n"
+      "sphere_roughness = \"0.1um\"\nflat_roughness = \"0.2um\"\nload = \"10N\"\n\n\n"
+      "[[contact]]\nsphere = 'bearing_steel'\nflat = \"AISI_304\"\nradius = \"5mm\"\n"
+      "sphere_roughness = \"0.1um\"\nflat_roughness = \"0.2um\"\n";
+  CHECK_FALSE(roughsphere::scenes::parse_toml_subset(text));
+  roughsphere::test::TempDir dir;
+  const std::string path = (dir / "literal.toml").string();
+  roughsphere::test::write_text(path, text);
+  try {
+    roughsphere::scenes::read_scene(path, roughsphere::test::shipped_materials());
+    FAIL("a contact without a load was accepted");
+  } catch (const roughsphere::scenes::SceneError& e) {
+    CHECK(e.line() == 12);
+    CHECK(e.key() == "contact[1].load");
+  }
+  roughsphere::test::write_text(path, text + "load = \"20N\"\n");
+  const auto scene = roughsphere::scenes::read_scene(path, roughsphere::test::shipped_materials());
+  REQUIRE(scene.contacts.size() == 2);
+  CHECK(scene.contacts[0].line == 3);
+  CHECK(scene.contacts[1].line == 12);
+}
