@@ -93,6 +93,7 @@ install(DIRECTORY datasets/data/ DESTINATION ${ROUGHSPHERE_DATA_INSTALL_DIR})
 install(FILES scenes/materials.toml scenes/envelope.json DESTINATION ${ROUGHSPHERE_DATA_INSTALL_DIR})
 install(DIRECTORY scenes/examples/ DESTINATION ${ROUGHSPHERE_DATA_INSTALL_DIR}/examples/scenes)
 install(DIRECTORY datasets/examples/ DESTINATION ${ROUGHSPHERE_DATA_INSTALL_DIR}/examples/import)
+install(DIRECTORY examples/consumer/ DESTINATION ${ROUGHSPHERE_DATA_INSTALL_DIR}/examples/consumer)  # the C++ package example the README builds
 roughsphere_install_package()
 
 if(ROUGHSPHERE_BUILD_TESTS)

@@ -136,6 +136,9 @@ int ReportCommand::run() const {
     throw OptionError("report", e.what());
   }
   progress.finish();
+  // A misspelt --allow-missing would otherwise pass unnoticed: its note goes to stderr too.
+  for (const std::string& note : report.data.notes)
+    if (note.rfind("--allow-missing ", 0) == 0) std::cerr << "roughsphere: warning: " << note << "\n";
 
   std::size_t failed = 0;
   for (const reports::GateOutcome& g : report.data.gates) {

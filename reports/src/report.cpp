@@ -195,6 +195,13 @@ Report build_report(const ReportRequest& request) {
                            request.allow_missing);
   for (GateOutcome& g : evaluate_validation_gates(gates.validation, d.validation, request.allow_missing))
     d.gates.push_back(std::move(g));
+  // An --allow-missing entry that names no gate's set allows nothing: likely a typo, said so.
+  for (const std::string& entry : request.allow_missing.entries) {
+    const std::string set = entry.substr(0, entry.find('/'));
+    if (std::none_of(d.gates.begin(), d.gates.end(), [&](const GateOutcome& g) { return g.row.set == set; }))
+      d.notes.push_back("--allow-missing " + entry + ": no gate or baseline row names the set '" + set +
+                        "'; it allows nothing (check the spelling)");
+  }
   d.paper_claims.push_back(eq20_claim(request.coefficients));
 
   if (request.sweep_file) {

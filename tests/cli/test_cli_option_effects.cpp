@@ -132,3 +132,40 @@ TEST_CASE("report --no-default-gates-file drops datasets/data/gates.toml's rows 
   CHECK_THAT(defaults.second, !Contains("gates.toml"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("report --allow-missing naming no set warns that it allows nothing", "[cli][options][report]") {
+  const fs::path dir = fresh_dir("option-allow-missing");
+  // A newcomer's typo: "ss-r12.7mm-s1.2mu" is no set of the run, of the gates or of a baseline.
+  const auto run = run_cli("report --no-speed --data " + kData + "/synthetic-greenwood-tripp.h5 --allow-missing "
+                           "ss-r12.7mm-s1.2mu --out " + (dir / "r").string());
+  // (exit 1 is a gate of this GT-only run: the full model departs from GT's compliance, a finding)
+  CHECK((run.exit_code == 0 || run.exit_code == 1));
+  CHECK_THAT(run.err, Contains("warning: --allow-missing ss-r12.7mm-s1.2mu") && Contains("allows nothing"));
+  // A set the gates do name: no warning.
+  const auto named = run_cli("report --no-speed --data " + kData + "/synthetic-greenwood-tripp.h5 --allow-missing "
+                             "gt-mu4-ss-r12.7mm-s2um --out " + (dir / "r2").string());
+  CHECK((named.exit_code == 0 || named.exit_code == 1));
+  CHECK_THAT(named.err, !Contains("allows nothing"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("report --no-uncertainty leaves u_input unknown instead of propagating the sets' [uncertainty]",
+          "[cli][options][report]") {
+  const fs::path dir = fresh_dir("option-no-uncertainty");
+  // The drawn-inputs family states u(sigma) = 10 %, u(m) = 15 %, u(c1) = 10 % per set.
+  const std::string data = " --no-speed --data " + kData + "/synthetic-full-drawn-inputs.h5";
+  auto full_u_input = [&](const std::string& extra, const std::string& out) {
+    run_cli("report" + data + extra + " --out " + (dir / out).string());  // gates may fail: exit 1
+    const auto summary = nlohmann::json::parse(roughsphere::test::read_bytes(dir / out / "summary.json"));
+    for (const auto& v : summary["validation"])
+      if (v["model"] == "full" && v["quantity"] == "contact_radius" && v["set"] != "all-synthetic")
+        return v["u_input_rel"];
+    FAIL("no full-model validation row");
+    return nlohmann::json();
+  };
+  const auto with = full_u_input("", "with");
+  REQUIRE(with.is_number());
+  CHECK(with.get<double>() > 0.0);  // sigma moves the full model's radius
+  CHECK(full_u_input(" --no-uncertainty", "without").is_null());
+  fs::remove_all(dir);
+}

@@ -176,6 +176,14 @@ TEST_CASE("solve: the closed forms mark contacts outside their ranges, never con
   const auto ext = run_cli("solve --model extended" + kCase + " --Hmic 0.3GPa --json");
   REQUIRE(ext.exit_code == 3);
   CHECK_THAT(nlohmann::json::parse(ext.out)["message"].get<std::string>(), Catch::Contains("c1/E'"));
+  // A subnormal roughness crashed the Greenwood-Tripp solve (exit 139, a breaker's finding): it
+  // is refused for every model, naming sigma and the smallest rough value; -0 likewise.
+  for (const std::string model : {"gt --mu 5", "compact", "full --Hmic 3GPa"}) {
+    const auto tiny = run_cli("solve --model " + model + " --rho 25mm --Eprime 112GPa --sigma 1e-320m --F 50N");
+    CHECK(tiny.exit_code == 2);
+    CHECK_THAT(tiny.err, Catch::Contains("--sigma") && Catch::Contains("1e-12 m"));
+  }
+  CHECK(run_cli("solve --rho 25mm --Eprime 112GPa --sigma -0m --F 50N").exit_code == 2);
   // GN is a force unit like kN and MN: 0.00005 GN = 50 kN = 5e4 N.
   const auto gn = run_cli("solve --model hertz --rho 25mm --Eprime 112GPa --sigma 1um --F 0.00005GN --json");
   REQUIRE(gn.exit_code == 0);
