@@ -189,3 +189,29 @@ TEST_CASE("robust loss: one gross outlier moves least squares, Huber and Cauchy 
                  *r.robust->least_squares_standard_error[0]));
   }
 }
+
+TEST_CASE("robust loss scale: k x 1.4826 MAD with Huber's k = 1.345 and Cauchy's k = 2.385") {
+  // The published 95 %-efficiency tuning constants (Holland & Welsch 1977 for Huber's 1.345;
+  // 2.385 for the Cauchy loss): with the same least-squares start, both losses take their scale
+  // from the same MAD, so the ratio of the two scales is exactly 1.345 / 2.385.
+  CorrelationCoefficients truth;
+  SyntheticOptions g = test::paper_range_grid(10, 5);
+  g.a_L_ratio = g.omega_b_edge_ratio = g.kappa_ratio = false;
+  g.rel_noise = 0.01;
+  g.seed = 78;
+  const FitTable table = synthetic_points(truth, g);
+  FitOptions o;
+  o.correlation = CorrelationKind::eq17;
+  double scale[2] = {0.0, 0.0};
+  int k = 0;
+  for (LossKind loss : {LossKind::huber, LossKind::cauchy}) {
+    o.loss = loss;
+    const FitResult r = fit_correlations(table, o).fits.at(0);
+    REQUIRE(r.robust);
+    REQUIRE(r.robust->scale_from_mad);
+    scale[k++] = r.robust->scale;
+  }
+  CHECK(scale[0] / scale[1] == Approx(1.345 / 2.385).epsilon(1e-12));
+  // And the MAD scale is of the 1 % noise: 1.4826 MAD estimates the residuals' sd (0.01 here).
+  CHECK(scale[0] / 1.345 == Approx(0.01).epsilon(0.35));
+}
