@@ -33,11 +33,6 @@ double lambert_fletcher_slope(double sigma_m) {
   return lambert_fletcher_slope_of(sigma_m);
 }
 
-/// The smallest RMS roughness of a rough surface (m); below it only 0 (smooth) is accepted. Far
-/// below any real surface: the dimensionless cases of the tests and sweeps build contacts with
-/// sigma down to about 1e-13 m (alpha 1e-4 at millinewtons), and a subnormal sigma overflows.
-constexpr double smallest_rough_sigma_m = 1e-30;
-
 void validate(const ContactParameters& c) {
   // Plausibility bounds from the one table (parameter_ranges.hpp), which import, validate,
   // sweep and scenes check too.
@@ -49,13 +44,6 @@ void validate(const ContactParameters& c) {
     throw InvalidInput("sigma_m", "sigma_m = " + format_number(c.sigma_m) +
                                       " m is not smaller than rho_m = " + format_number(c.rho_m) +
                                       " m: the roughness must be much smaller than the radius");
-  // A subnormal sigma overflows the groups downstream (sigma 1e-320 m crashed the
-  // Greenwood-Tripp solve): refused here.
-  if (c.sigma_m > 0.0 && c.sigma_m < smallest_rough_sigma_m)
-    throw InvalidInput("sigma_m", "sigma_m = " + format_number(c.sigma_m) +
-                                      " m is above 0 but below 1e-30 m: give 0 for a smooth surface, "
-                                      "or a roughness from 1e-30 m to 1e-3 m");
-  if (std::signbit(c.sigma_m)) throw InvalidInput("sigma_m", "sigma_m = -0 m: give 0 for a smooth surface");
   if (c.sigma_m > 0.0) ranges::require(ranges::slope, c.slope);
 }
 

@@ -181,7 +181,7 @@ TEST_CASE("solve: the closed forms mark contacts outside their ranges, never con
   for (const std::string model : {"gt --mu 5", "compact", "full --Hmic 3GPa"}) {
     const auto tiny = run_cli("solve --model " + model + " --rho 25mm --Eprime 112GPa --sigma 1e-320m --F 50N");
     CHECK(tiny.exit_code == 2);
-    CHECK_THAT(tiny.err, Catch::Contains("--sigma") && Catch::Contains("1e-30 m"));
+    CHECK_THAT(tiny.err, Catch::Contains("--sigma") && Catch::Contains("at least 1e-30 m"));
   }
   CHECK(run_cli("solve --rho 25mm --Eprime 112GPa --sigma -0m --F 50N").exit_code == 2);
   // GN is a force unit like kN and MN: 0.00005 GN = 50 kN = 5e4 N.

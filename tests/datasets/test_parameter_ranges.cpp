@@ -135,4 +135,12 @@ TEST_CASE("the range message names the value, unit, interval and reason", "[data
   CHECK(ranges::allowed(ranges::nu) == "(-1, 0.5)");
   CHECK_FALSE(ranges::contains(ranges::nu, -1.0));
   CHECK_FALSE(ranges::contains(ranges::slope, std::nan("")));
+  // sigma: 0 (smooth) is in, -0 is not (an import took it, the report then failed); nonzero
+  // values start at 1e-30 m (a subnormal sigma crashed the Greenwood-Tripp solve).
+  CHECK(ranges::contains(ranges::sigma_m, 0.0));
+  CHECK_FALSE(ranges::contains(ranges::sigma_m, -0.0));
+  CHECK_FALSE(ranges::contains(ranges::sigma_m, 1e-320));
+  CHECK(ranges::contains(ranges::sigma_m, 1e-30));
+  CHECK_THAT(ranges::outside_message(ranges::sigma_m, 1e-31, "sigma"),
+             Catch::Contains("; a nonzero value must be at least 1e-30 m"));
 }

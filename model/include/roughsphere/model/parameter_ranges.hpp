@@ -23,6 +23,9 @@ struct Range {
   bool lo_open;
   bool hi_open;
   std::string_view reason;
+  /// Above 0, values below this are outside too (0 itself stays in a range that holds it): a
+  /// subnormal roughness overflowed the Greenwood-Tripp solve (sigma 1e-320 m crashed it).
+  double smallest_nonzero = 0.0;
 };
 
 // Plausibility bounds sit far outside any engineering contact, so that a unit slip or a typo
@@ -45,7 +48,9 @@ inline constexpr Range nu{"nu1", "", -1.0, 0.5, true, true,
                           "a Poisson's ratio: K > 0 and G > 0 need -1 < nu < 0.5"};
 inline constexpr Range sigma_m{"sigma_m", "m", 0.0, 1e-3, false, false,
                                "an RMS roughness up to 1 mm; 0 is the smooth (Hertz) case; a bare "
-                               "number is metres"};
+                               "number is metres",
+                               // far below any surface; the tests' dimensionless cases reach 1e-13 m
+                               1e-30};
 inline constexpr Range slope{"slope", "", 0.0, 10.0, true, false,
                              "a mean absolute asperity slope, 10 is already 84 degrees"};
 inline constexpr Range load_N{"load_N", "N", 0.0, 1e9, true, false, "a normal load up to 1 GN"};
