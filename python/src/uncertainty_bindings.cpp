@@ -3,6 +3,8 @@
 // Python result has the names and values of `solve --json` by construction.
 #include "uncertainty_bindings.hpp"
 
+#include "roughsphere/units/uncertainty_text.hpp"
+
 #include <map>
 #include <optional>
 
@@ -68,7 +70,16 @@ py::object propagate_to_python(uncertainty::Model model, const std::vector<std::
   problem.full.profiles = false;  // the propagation needs no profiles (as the CLI's)
   for (const auto& [name, value] : inputs) {
     const auto it = given.find(name);
-    problem.inputs.push_back({propagation_names().at(name), scalar(name, value), it == given.end() ? 0.0 : it->second});
+    const double nominal = scalar(name, value);
+    if (it != given.end()) {
+      // The CLI's rule (units::standard_uncertainty_problem): finite, and below the value itself.
+      units::UncertaintyText absolute;
+      absolute.value = it->second;
+      if (const auto problem_text = units::standard_uncertainty_problem(absolute, nominal))
+        throw py::value_error("u['" + name + "'] = " + py::str(py::float_(it->second)).cast<std::string>() + " " +
+                              *problem_text);
+    }
+    problem.inputs.push_back({propagation_names().at(name), nominal, it == given.end() ? 0.0 : it->second});
     if (it != given.end()) given.erase(it);
   }
   if (!given.empty())

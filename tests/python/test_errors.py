@@ -134,3 +134,13 @@ def test_greenwood_tripp_parameters(cli, options, kwargs, option, name):
     with pytest.raises(ValueError) as e:
         rs.gt(*case, **kwargs)
     assert str(e.value) == f"{name}: {expected}"
+
+
+@pytest.mark.parametrize("u", [{"F_N": 100.0}, {"F_N": 50.0}, {"sigma_m": 5e-6}])
+def test_an_uncertainty_not_below_its_value_is_refused_as_by_the_cli(u):
+    # The CLI refuses --u-F 50N on F = 50 N (units::standard_uncertainty_problem): so does Python.
+    with pytest.raises(ValueError, match="not below the value itself"):
+        rs.compact(0.025, 112e9, 1.2e-6, 0.1, 50.0, u=u)
+    # Just below the value is a (poor) standard uncertainty, accepted.
+    ok = rs.compact(0.025, 112e9, 1.2e-6, 0.1, 50.0, u={"F_N": 49.0})
+    assert ok["status"] == "converged"
