@@ -98,7 +98,9 @@ TEST_CASE("compare_set: the full model's u_num from its grid convergence, small 
   s.contact_radius_uncertainty_m.resize(1);
   s.c1_Pa = 6.27e9;
   s.c2 = -0.23;
-  const ModelComparison& full = row(compare_set(s, Options{}), "full");
+  // Keep the rows: a reference into compare_set's temporary dangles (ASan: heap-use-after-free).
+  const std::vector<ModelComparison> rows = compare_set(s, Options{});
+  const ModelComparison& full = row(rows, "full");
   REQUIRE(full.points.size() == 1);
   REQUIRE(full.points[0].solved);
   REQUIRE(full.points[0].u_num_m);
