@@ -53,6 +53,13 @@ CaseAnswer evaluate_case(const SceneContact& sc, std::size_t index, double load_
   auto put = [&](Output o, std::optional<double>& slot, double v) {
     if (want.has(o)) slot = v;
   };
+  auto put_closed_form = [&](const CompactResult& r) {
+    a.report = r.report;
+    put(Output::a_L, a.a_L_m, r.a_L_m);
+    put(Output::P0, a.P0_Pa, r.P0_Pa);
+    put(Output::gamma, a.gamma, r.gamma);
+    put(Output::kappa, a.kappa_m, r.kappa_m);
+  };
   try {
     switch (sel.model) {
       case Model::hertz: {
@@ -64,26 +71,14 @@ CaseAnswer evaluate_case(const SceneContact& sc, std::size_t index, double load_
         put(Output::kappa, a.kappa_m, h.kappa_H_m);
         break;
       }
-      case Model::compact: {
-        const CompactResult r = compact_model(c);
+      case Model::compact:
         ++a.calls.compact;
-        a.report = r.report;
-        put(Output::a_L, a.a_L_m, r.a_L_m);
-        put(Output::P0, a.P0_Pa, r.P0_Pa);
-        put(Output::gamma, a.gamma, r.gamma);
-        put(Output::kappa, a.kappa_m, r.kappa_m);
+        put_closed_form(compact_model(c));
         break;
-      }
-      case Model::extended: {
-        const ExtendedResult r = extended_model(c, sc.hardness);
+      case Model::extended:  // an ExtendedResult is a CompactResult with h and H' beside
         ++a.calls.extended;
-        a.report = r.report;
-        put(Output::a_L, a.a_L_m, r.a_L_m);
-        put(Output::P0, a.P0_Pa, r.P0_Pa);
-        put(Output::gamma, a.gamma, r.gamma);
-        put(Output::kappa, a.kappa_m, r.kappa_m);
+        put_closed_form(extended_model(c, sc.hardness));
         break;
-      }
       case Model::full: {
         FullModelOptions o;
         o.tolerance = full_model_tolerance(sc.tolerance);
